@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(vamir VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VAMIR_BUILD_TESTS "Build the test suite and benchmarks" ON)
+
+# Debian's FindOpenVDB.cmake lives in lib/<multiarch>/cmake/OpenVDB; TBB's config must be found
+# before it, or OpenVDB's bundled FindTBB clashes.
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+endif()
+find_package(TBB CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+include(cmake/VamirWarnings.cmake)
+
+add_subdirectory(lib)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/mesh/CMakeLists.txt")
+  add_subdirectory(mesh)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/levelset/CMakeLists.txt")
+  add_subdirectory(levelset)
+endif()
+add_subdirectory(cli)
+
+if(VAMIR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

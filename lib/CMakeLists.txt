@@ -1,0 +1,47 @@
+# The core, depending on TBB only (DESIGN: "Folders"). It is built as a few internal libraries,
+# one per concern, joined into the one target vamir::core.
+
+# Grid, fractions, problem, validation, atomic output.
+add_library(vamir_model STATIC
+  vamir/atomic_file.cpp
+  vamir/fractions.cpp
+  vamir/grid.cpp
+  vamir/problem.cpp
+  vamir/validate.cpp
+)
+target_include_directories(vamir_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vamir_model PUBLIC TBB::tbb)
+vamir_warnings(vamir_model)
+
+# Exact clipping and the metric.
+add_library(vamir_geometry STATIC
+  vamir/clip.cpp
+)
+target_link_libraries(vamir_geometry PUBLIC vamir_model)
+vamir_warnings(vamir_geometry)
+
+# Fraction files and reconstruction files.
+add_library(vamir_io STATIC
+  vamir/fraction_io.cpp
+  vamir/reconstruction_io.cpp
+)
+target_link_libraries(vamir_io PUBLIC vamir_model PRIVATE ZLIB::ZLIB)
+vamir_warnings(vamir_io)
+
+# The paper's analytic cases.
+add_library(vamir_cases STATIC
+  vamir/cases.cpp
+)
+target_link_libraries(vamir_cases PUBLIC vamir_model vamir_geometry PRIVATE Freetype::Freetype)
+vamir_warnings(vamir_cases)
+
+# The topology pipeline and the Seed.
+add_library(vamir_topology STATIC
+  vamir/seed.cpp
+)
+target_link_libraries(vamir_topology PUBLIC vamir_model)
+vamir_warnings(vamir_topology)
+
+add_library(vamir_core INTERFACE)
+target_link_libraries(vamir_core INTERFACE vamir_model vamir_geometry vamir_io vamir_cases vamir_topology)
+add_library(vamir::core ALIAS vamir_core)

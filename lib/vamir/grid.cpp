@@ -1,0 +1,112 @@
+#include "vamir/grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "vamir/error.h"
+#include "vamir/limits.h"
+
+namespace vamir {
+namespace {
+
+const char* axis_name(int axis) { return axis == 0 ? "x" : (axis == 1 ? "y" : "z"); }
+
+void check_size(const std::array<std::vector<double>, 3>& nodes, const std::string& source) {
+  std::int64_t total = 1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::int64_t n = std::int64_t(nodes[axis].size()) - 1;
+    if (n < 1 || n > max_cells_per_axis) {
+      std::ostringstream msg;
+      msg << source << ": the grid has " << n << " cells along " << axis_name(axis)
+          << "; the rule is 1 to " << max_cells_per_axis << " cells per axis";
+      throw InputError(msg.str());
+    }
+    total *= n;
+    if (total > max_cells) {
+      std::ostringstream msg;
+      msg << source << ": the grid would have more than " << max_cells
+          << " cells; refusing to allocate it";
+      throw InputError(msg.str());
+    }
+  }
+}
+
+void check_increasing(const std::vector<double>& x, int axis, const std::string& source) {
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || (i > 0 && !(x[i] > x[i - 1]))) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << source << ": " << axis_name(axis) << " coordinate " << i << " is " << x[i];
+      if (i > 0) msg << " after " << x[i - 1];
+      msg << "; the rule is finite, strictly increasing coordinates";
+      throw InputError(msg.str());
+    }
+  }
+}
+
+}  // namespace
+
+double Grid::domain_volume() const {
+  const Box b = bounds();
+  return (b.hi.x - b.lo.x) * (b.hi.y - b.lo.y) * (b.hi.z - b.lo.z);
+}
+
+bool Grid::is_uniform() const {
+  for (const auto& x : nodes) {
+    const double h = (x.back() - x.front()) / double(x.size() - 1);
+    for (std::size_t i = 0; i + 1 < x.size(); ++i)
+      if (std::abs((x[i + 1] - x[i]) - h) > 1e-12 * std::abs(x.back() - x.front())) return false;
+  }
+  return true;
+}
+
+int Grid::locate(int axis, double x) const {
+  const auto& n = nodes[axis];
+  const auto it = std::upper_bound(n.begin(), n.end(), x);
+  const int i = int(it - n.begin()) - 1;
+  return std::clamp(i, 0, int(n.size()) - 2);
+}
+
+Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing) {
+  if (dimension == 2) {
+    cells[2] = 1;
+    origin.z = 0;
+    spacing.z = 1;
+  }
+  std::array<std::vector<double>, 3> nodes;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (cells[axis] < 1 || cells[axis] > max_cells_per_axis) {
+      std::ostringstream msg;
+      msg << "the grid has " << cells[axis] << " cells along " << axis_name(axis)
+          << "; the rule is 1 to " << max_cells_per_axis << " cells per axis";
+      throw InputError(msg.str());
+    }
+    if (!(spacing[axis] > 0) || !std::isfinite(spacing[axis]) || !std::isfinite(origin[axis]))
+      throw InputError(std::string("the grid spacing along ") + axis_name(axis) +
+                       " must be finite and positive");
+  }
+  {
+    std::int64_t total = std::int64_t(cells[0]) * cells[1] * cells[2];
+    if (total > max_cells)
+      throw InputError("the grid would have " + std::to_string(total) + " cells, more than " +
+                       std::to_string(max_cells) + "; refusing to allocate it");
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    nodes[axis].resize(cells[axis] + 1);
+    for (int i = 0; i <= cells[axis]; ++i) nodes[axis][i] = origin[axis] + i * spacing[axis];
+  }
+  return Grid{dimension, std::move(nodes)};
+}
+
+Grid make_grid(int dimension, std::array<std::vector<double>, 3> nodes, const std::string& source) {
+  if (dimension != 2 && dimension != 3)
+    throw InputError(source + ": dimension " + std::to_string(dimension) + " is neither 2 nor 3");
+  if (dimension == 2) nodes[2] = {0.0, 1.0};
+  check_size(nodes, source);
+  for (int axis = 0; axis < 3; ++axis) check_increasing(nodes[axis], axis, source);
+  return Grid{dimension, std::move(nodes)};
+}
+
+}  // namespace vamir

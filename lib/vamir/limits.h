@@ -1,0 +1,25 @@
+#pragma once
+// Sizes vamir refuses before allocating, and the tolerances of the problem model, in one place.
+#include <cstdint>
+
+namespace vamir {
+
+/// A cell is mixed when more than one material fraction exceeds this (DESIGN: "a small
+/// threshold"); otherwise it is pure.
+inline constexpr double mixed_threshold = 1e-6;
+
+/// Largest accepted number of cells (512^3 x 2: about 24 GiB machines hold this comfortably).
+inline constexpr std::int64_t max_cells = std::int64_t(1) << 28;
+/// Largest accepted cell count along one axis.
+inline constexpr std::int64_t max_cells_per_axis = 1 << 16;
+/// Largest accepted number of materials.
+inline constexpr std::int64_t max_materials = 1 << 16;
+/// Largest accepted product cells x materials for formats that store every material densely.
+inline constexpr std::int64_t max_dense_values = std::int64_t(1) << 31;
+
+/// Validation tolerances (see validate.h): fractions below -negative_tolerance are rejected; sums
+/// further than sum_tolerance from 1 are rejected; smaller deviations are renormalized.
+inline constexpr double negative_tolerance = 1e-6;
+inline constexpr double sum_tolerance = 1e-4;
+
+}  // namespace vamir
