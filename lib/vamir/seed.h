@@ -1,0 +1,60 @@
+#pragma once
+// The Seed: the topology pipeline's result, a material label for every subcell of every cell
+// (DESIGN: "Data flow"; paper sections 3 and 4). Both evolution strategies start from it.
+#include <cstdint>
+#include <vector>
+
+#include "vamir/problem.h"
+
+namespace vamir {
+
+/// Which stage of the topology pipeline set a cell.
+enum class SeedStage : std::uint8_t {
+  pure,      ///< a pure cell: one material, whole
+  marching,  ///< a mixed cell set by rule-based marching and the discretized case table (3.2, 4)
+  discrete,  ///< a mixed cell set by the discretized boundary method (3.3)
+};
+
+struct SeedOptions {
+  int subdivisions = 5;              ///< D: subcells per cell axis (paper section 7: D = 5)
+  std::uint64_t random_seed = 1;     ///< seed of the quenched Potts model's random choices
+  int max_sweeps = 64;               ///< cap on Potts sweeps over the discrete cells
+};
+
+struct SeedStatistics {
+  CellIndex mixed_cells = 0;
+  CellIndex marching_cells = 0;  ///< mixed cells set by rule-based marching
+  CellIndex discrete_cells = 0;  ///< mixed cells set by the discretized boundary method
+  int potts_sweeps = 0;          ///< sweeps the quenched Potts model ran
+};
+
+/// Labels, stored sparsely: a pure cell holds one material; a mixed cell holds D^dim subcell
+/// labels in the order sx + D * (sy + D * sz) (sz = 0 in 2D).
+struct Seed {
+  Grid grid;
+  int subdivisions = 5;
+  std::vector<MaterialId> cell_material;     ///< per cell: its material if pure, else -1
+  std::vector<std::int64_t> subcell_offset;  ///< per cell: offset into subcell_labels, or -1
+  std::vector<MaterialId> subcell_labels;
+  std::vector<SeedStage> stage;              ///< per cell
+  SeedStatistics statistics;
+
+  int subcells_per_cell() const {
+    return grid.dimension == 3 ? subdivisions * subdivisions * subdivisions
+                               : subdivisions * subdivisions;
+  }
+  /// The label of subcell (sx, sy, sz) of cell c.
+  MaterialId label(CellIndex c, int sx, int sy, int sz) const {
+    const std::int64_t o = subcell_offset[c];
+    if (o < 0) return cell_material[c];
+    return subcell_labels[o + sx + subdivisions * (sy + subdivisions * sz)];
+  }
+};
+
+/// Runs the topology pipeline: boundary method (3.1), rule-based marching with the discretized
+/// case tables (3.2, 4), then the discretized boundary method (3.3) for the remaining mixed cells.
+/// Deterministic for a given random seed whatever the thread count.
+/// \throw UsageError when subdivisions < 1 or > 64.
+Seed seed(const Problem& problem, const SeedOptions& options = {});
+
+}  // namespace vamir
