@@ -1,5 +1,5 @@
 add_executable(vamir
   main.cpp
 )
-target_link_libraries(vamir PRIVATE vamir::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vamir PRIVATE vamir::core vamir::mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
 vamir_warnings(vamir)

@@ -1,2 +1,42 @@
-// placeholder: the vamir command, filled in with the foundation's commands
-int main() { return 0; }
+// The `vamir` command. Exit codes: 0 success, 1 bad input data or files, 2 bad usage.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "commands.h"
+#include "vamir/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "vamir: smooth, volume-accurate multi-material interface reconstruction from cell volume "
+      "fractions"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "vamir 0.1.0");
+  vamir::cli::add_generate_command(app);
+  vamir::cli::add_info_command(app);
+  vamir::cli::add_score_command(app);
+  vamir::cli::add_seed_command(app);
+  vamir::cli::add_reconstruct_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vamir: error: " << e.what() << " (see vamir --help)\n";
+    return 2;
+  } catch (const vamir::UsageError& e) {
+    std::cerr << "vamir: error: " << e.what() << "\n";
+    return 2;
+  } catch (const vamir::InputError& e) {
+    std::cerr << "vamir: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "vamir: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

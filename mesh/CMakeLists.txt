@@ -1,0 +1,23 @@
+# The interface mesh on OpenMesh, mesh files that need it, and the explicit active-interface
+# strategy (DESIGN: "Folders").
+find_package(OpenMesh REQUIRED)
+
+# The seed interface mesh built from the Seed's subcell labels.
+add_library(vamir_mesh STATIC
+  vamir/mesh/seed_mesh.cpp
+)
+target_include_directories(vamir_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vamir_mesh PUBLIC vamir::core PRIVATE OpenMeshCore OpenMeshTools)
+target_compile_definitions(vamir_mesh PRIVATE _USE_MATH_DEFINES)
+vamir_warnings(vamir_mesh)
+
+# The explicit strategy: the volume-adaptive active interface (paper section 5).
+add_library(vamir_explicit STATIC
+  vamir/mesh/active_interface.cpp
+)
+target_link_libraries(vamir_explicit PUBLIC vamir_mesh vamir::core)
+vamir_warnings(vamir_explicit)
+
+add_library(vamir_meshlib INTERFACE)
+target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit)
+add_library(vamir::mesh ALIAS vamir_meshlib)
