@@ -1,0 +1,45 @@
+#include "report.h"
+
+#include <algorithm>
+#include <iomanip>
+
+namespace vamir::cli {
+
+nlohmann::json score_json(const Problem& problem, const Score& score) {
+  nlohmann::json j;
+  j["e_mixed"] = score.e_mixed;
+  j["e_max"] = score.e_max;
+  j["e_all"] = score.e_all;
+  j["partition_defect"] = score.partition_defect;
+  j["open_edges"] = score.open_edges;
+  j["crack_measure"] = score.crack_measure;
+  j["mixed_cells"] = score.mixed_cells;
+  j["faces"] = score.faces;
+  j["vertices"] = score.vertices;
+  j["materials"] = nlohmann::json::array();
+  for (std::size_t m = 0; m < score.materials.size(); ++m)
+    j["materials"].push_back({{"name", m < problem.materials.size() ? problem.materials[m] : std::to_string(m)},
+                              {"reconstructed_volume", score.materials[m].reconstructed},
+                              {"given_volume", score.materials[m].given}});
+  return j;
+}
+
+void print_score(std::ostream& out, const Problem& problem, const Score& score) {
+  out << std::setprecision(6) << "  E (mean over " << score.mixed_cells
+      << " mixed cells of the max error): " << 100 * score.e_mixed << " %\n"
+      << "  max error: " << 100 * score.e_max << " %, mean over all cells: " << 100 * score.e_all
+      << " %\n"
+      << "  partition defect: " << score.partition_defect << "\n"
+      << "  open edges: " << score.open_edges << " (crack measure " << score.crack_measure << ")\n"
+      << "  faces: " << score.faces << ", vertices: " << score.vertices << "\n";
+  const std::size_t shown = std::min<std::size_t>(score.materials.size(), 32);
+  for (std::size_t m = 0; m < shown; ++m)
+    out << "    " << std::left << std::setw(16)
+        << (m < problem.materials.size() ? problem.materials[m] : std::to_string(m)) << std::right
+        << " volume " << std::setprecision(12) << score.materials[m].reconstructed << " (given "
+        << score.materials[m].given << ")\n";
+  if (shown < score.materials.size())
+    out << "    ... " << score.materials.size() - shown << " more (see --json)\n";
+}
+
+}  // namespace vamir::cli

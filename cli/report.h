@@ -1,0 +1,18 @@
+#pragma once
+// The metric's figures as JSON and as text: one definition shared by every command that reports
+// a score, so every report prints the same keys computed by vamir::score.
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "vamir/problem.h"
+#include "vamir/score.h"
+
+namespace vamir::cli {
+
+/// Keys: e_mixed, e_max, e_all, partition_defect, open_edges, crack_measure, mixed_cells, faces,
+/// vertices, materials (list of {name, reconstructed_volume, given_volume}).
+nlohmann::json score_json(const Problem& problem, const Score& score);
+
+void print_score(std::ostream& out, const Problem& problem, const Score& score);
+
+}  // namespace vamir::cli
