@@ -18,6 +18,14 @@ add_library(vamir_explicit STATIC
 target_link_libraries(vamir_explicit PUBLIC vamir_mesh vamir::core)
 vamir_warnings(vamir_explicit)
 
+# 2D pictures of reconstructions (PNG), in the manner of the paper's Fig. 6.
+add_library(vamir_picture STATIC
+  vamir/mesh/picture.cpp
+)
+target_include_directories(vamir_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vamir_picture PUBLIC vamir::core PRIVATE PNG::PNG)
+vamir_warnings(vamir_picture)
+
 add_library(vamir_meshlib INTERFACE)
-target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit)
+target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit vamir_picture)
 add_library(vamir::mesh ALIAS vamir_meshlib)

@@ -10,6 +10,7 @@ function(vamir_test name)
 endfunction()
 
 vamir_test(model_test vamir_model)
+vamir_test(picture_test vamir_picture PNG::PNG)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)
