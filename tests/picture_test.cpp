@@ -220,6 +220,18 @@ TEST(Picture, AntiAliasedBoundaryMixesBothMaterials) {
   EXPECT_EQ(image.at(49, 30), material_color(1));
 }
 
+TEST(Picture, SliversThinnerThanASampleAreNoDefect) {
+  // A vertical strip of material 1 narrower than a sample: both its sides cross each scanline
+  // between the same two samples, so material 0 leaves and re-enters before the next sample.
+  PictureOptions o = without_grid();
+  o.line_width_px = 0;
+  const double x = 2 + 0.1 / ppc;
+  const Image image = render_2d(box_problem(x, x + 0.01 / ppc, 0, 4),
+                                box_reconstruction(x, x + 0.01 / ppc, 0, 4), o);
+  EXPECT_EQ(image.defect_pixels, 0);
+  EXPECT_EQ(image.at(48, 30), material_color(0));
+}
+
 TEST(Picture, GridLinesAreFaint) {
   const Image image = render_2d(square_problem(), square());
   // The line x = 1 is the boundary of columns 23 and 24: each is half covered by a faint line.

@@ -271,10 +271,14 @@ struct Crossing {
 /// reverse for a face running downward). The outside is not tracked: it never fills the domain.
 class Winding {
  public:
-  explicit Winding(int materials) : winding_(std::size_t(materials), 0) {}
+  explicit Winding(int materials)
+      : winding_(std::size_t(materials), 0), listed_(std::size_t(materials), 0) {}
 
   void clear() {
-    for (const MaterialId m : touched_) winding_[m] = 0;
+    for (const MaterialId m : touched_) {
+      winding_[m] = 0;
+      listed_[m] = 0;
+    }
     touched_.clear();
   }
   void cross(const Crossing& c) {
@@ -288,6 +292,7 @@ class Winding {
     for (std::size_t i = 0; i < touched_.size();) {
       const MaterialId m = touched_[i];
       if (winding_[m] == 0) {
+        listed_[m] = 0;
         touched_[i] = touched_.back();
         touched_.pop_back();
         continue;
@@ -304,12 +309,16 @@ class Winding {
  private:
   void add(MaterialId m, int delta) {
     if (m == outside_material) return;
-    if (winding_[m] == 0) touched_.push_back(m);
+    if (!listed_[m]) {
+      listed_[m] = 1;
+      touched_.push_back(m);
+    }
     winding_[m] += delta;
   }
 
   std::vector<int> winding_;
-  std::vector<MaterialId> touched_;
+  std::vector<std::uint8_t> listed_;  ///< whether m is in touched_ (its winding may be back at 0)
+  std::vector<MaterialId> touched_;   ///< the materials whose winding may be nonzero
 };
 
 /// What a sample's colour depends on besides its material: in cell_error colouring, the error
