@@ -1,4 +1,4 @@
-// `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--encoding E]`
+// `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--format F] [--layout L]`
 #include <iostream>
 #include <memory>
 
@@ -13,7 +13,8 @@ struct GenerateArguments {
   std::string name;
   CaseOptions options;
   std::string output;
-  std::string encoding;
+  std::string format = "auto";
+  std::string layout = "array_per_material";
 };
 
 std::string case_list() {
@@ -25,7 +26,8 @@ std::string case_list() {
 void run_generate(const GenerateArguments& args) {
   const Problem problem = generate_case(args.name, args.options);
   WriteOptions write;
-  write.format = format_for_path(args.output, args.encoding);
+  write.format = format_from_name(args.format);
+  write.layout = layout_from_name(args.layout);
   write_fractions(problem, args.output, write);
 }
 
@@ -44,10 +46,16 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--materials", args->options.materials, "Number of materials for voronoi (0: default 8)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
-  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk or .vti)")->required();
-  cmd->add_option("--encoding", args->encoding,
-                  "Data encoding: ascii or binary for .vtk; ascii, base64 or raw for .vti "
-                  "(default: binary / raw)");
+  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti or .vtr)")->required();
+  std::vector<std::string> formats;
+  for (const auto name : format_names()) formats.emplace_back(name);
+  cmd->add_option("--format", args->format,
+                  "File format and encoding (auto: by extension, .vtk binary, .vti/.vtr raw appended)")
+      ->check(CLI::IsMember(formats));
+  cmd->add_option("--layout", args->layout,
+                  "array_per_material (one array vf_<name> each) or multi_component (one array "
+                  "`fractions`)")
+      ->check(CLI::IsMember({"array_per_material", "multi_component"}));
   cmd->callback([args] { run_generate(*args); });
 }
 

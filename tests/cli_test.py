@@ -153,7 +153,7 @@ class BadInput(unittest.TestCase):
     def test_truncated_and_malformed(self):
         with tempfile.TemporaryDirectory() as tmp:
             good = os.path.join(tmp, "good.vtk")
-            self.assertEqual(run("generate", "junction", "-o", good, "--encoding", "ascii").returncode, 0)
+            self.assertEqual(run("generate", "junction", "-o", good, "--format", "vtk_ascii").returncode, 0)
             data = open(good, "rb").read()
             for cut in (10, len(data) // 3, len(data) // 2, len(data) - 40):
                 bad = os.path.join(tmp, f"cut{cut}.vtk")
