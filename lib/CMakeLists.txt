@@ -22,8 +22,13 @@ vamir_warnings(vamir_geometry)
 
 # Fraction files and reconstruction files.
 add_library(vamir_io STATIC
+  vamir/base64.cpp
   vamir/fraction_io.cpp
   vamir/reconstruction_io.cpp
+  vamir/vtk_dataset.cpp
+  vamir/vtk_legacy.cpp
+  vamir/vtk_xml.cpp
+  vamir/xml.cpp
 )
 target_link_libraries(vamir_io PUBLIC vamir_model PRIVATE ZLIB::ZLIB)
 vamir_warnings(vamir_io)

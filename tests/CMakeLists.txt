@@ -10,8 +10,17 @@ function(vamir_test name)
 endfunction()
 
 vamir_test(model_test vamir_model)
+vamir_test(fraction_io_test vamir_io)
 vamir_test(picture_test vamir_picture PNG::PNG)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_test PROPERTIES LABELS e2e TIMEOUT 600)
+
+# Fraction files read back by VTK itself, and VTK's files read by vamir, in Debian's Python.
+add_executable(fraction_io_roundtrip_tool fraction_io_roundtrip_tool.cpp)
+target_link_libraries(fraction_io_roundtrip_tool PRIVATE vamir_io nlohmann_json::nlohmann_json)
+vamir_warnings(fraction_io_roundtrip_tool)
+add_test(NAME vtk_readback_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback_test.py $<TARGET_FILE:fraction_io_roundtrip_tool>)
+set_tests_properties(vtk_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
