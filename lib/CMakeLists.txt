@@ -47,6 +47,13 @@ add_library(vamir_topology STATIC
 target_link_libraries(vamir_topology PUBLIC vamir_model)
 vamir_warnings(vamir_topology)
 
+# The strategy interface and its registry.
+add_library(vamir_strategy STATIC
+  vamir/strategy.cpp
+)
+target_link_libraries(vamir_strategy PUBLIC vamir_model vamir_geometry vamir_topology)
+vamir_warnings(vamir_strategy)
+
 add_library(vamir_core INTERFACE)
-target_link_libraries(vamir_core INTERFACE vamir_model vamir_geometry vamir_io vamir_cases vamir_topology)
+target_link_libraries(vamir_core INTERFACE vamir_model vamir_geometry vamir_io vamir_cases vamir_topology vamir_strategy)
 add_library(vamir::core ALIAS vamir_core)

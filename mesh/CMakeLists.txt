@@ -14,6 +14,11 @@ vamir_warnings(vamir_mesh)
 # The explicit strategy: the volume-adaptive active interface (paper section 5).
 add_library(vamir_explicit STATIC
   vamir/mesh/active_interface.cpp
+  vamir/mesh/explicit_strategy.cpp
+  vamir/mesh/interface_mesh.cpp
+  vamir/mesh/intersection.cpp
+  vamir/mesh/spatial_hash.cpp
+  vamir/mesh/subdivision.cpp
 )
 target_link_libraries(vamir_explicit PUBLIC vamir_mesh vamir::core)
 vamir_warnings(vamir_explicit)

@@ -12,6 +12,8 @@ endfunction()
 vamir_test(model_test vamir_model)
 vamir_test(fraction_io_test vamir_io)
 vamir_test(picture_test vamir_picture PNG::PNG)
+vamir_test(active_interface_test vamir::mesh)
+vamir_test(strategy_test vamir::mesh)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)

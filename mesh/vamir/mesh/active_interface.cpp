@@ -1,1 +1,570 @@
-// placeholder: filled in by its module's work
+#include "vamir/mesh/active_interface.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <cmath>
+#include <string>
+#include <tuple>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
+#include "vamir/clip.h"
+#include "vamir/error.h"
+#include "vamir/fractions.h"
+#include "vamir/mesh/interface_mesh.h"
+#include "vamir/mesh/intersection.h"
+#include "vamir/mesh/spatial_hash.h"
+#include "vamir/mesh/subdivision.h"
+
+namespace vamir::mesh {
+namespace {
+
+// Fractions of the smallest cell width along each axis (the parallel invariant, see the header).
+constexpr double edge_extent_limit = 0.6;
+constexpr double subdivision_extent = 0.5;
+constexpr double step_limit = 0.25;
+constexpr double hash_bin_size = 0.5;
+constexpr double snap_tolerance = 1e-9;
+constexpr int move_attempts = 3;
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// A counter-based stream: the i-th draw depends only on (seed, sweep, vertex, i).
+class RandomStream {
+ public:
+  RandomStream(std::uint64_t seed, std::uint64_t sweep, std::uint64_t vertex)
+      : key_(splitmix64(splitmix64(splitmix64(seed) ^ sweep) ^ vertex)) {}
+  std::uint64_t next() { return splitmix64(key_ + 0x632be59bd9b4e019ULL * ++counter_); }
+
+ private:
+  std::uint64_t key_;
+  std::uint64_t counter_ = 0;
+};
+
+using CellVolumes = std::vector<MaterialFraction>;  // sorted by material; .fraction = volume
+
+void add_volume(CellVolumes& cell, MaterialId m, double v) {
+  auto it = std::lower_bound(cell.begin(), cell.end(), m,
+                             [](const MaterialFraction& e, MaterialId x) { return e.material < x; });
+  if (it != cell.end() && it->material == m)
+    it->fraction += v;
+  else
+    cell.insert(it, {m, v});
+}
+
+double volume_of(const CellVolumes& cell, MaterialId m) {
+  for (const auto& e : cell)
+    if (e.material == m) return e.fraction;
+  return 0;
+}
+
+Box bounds_of(std::initializer_list<Vec3> points) {
+  Box b{*points.begin(), *points.begin()};
+  for (const Vec3& p : points)
+    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
+  return b;
+}
+
+void grow(Box& b, const Vec3& p) {
+  for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
+}
+
+bool overlap(const Box& x, const Box& y) {
+  return x.lo.x <= y.hi.x && y.lo.x <= x.hi.x && x.lo.y <= y.hi.y && y.lo.y <= x.hi.y &&
+         x.lo.z <= y.hi.z && y.lo.z <= x.hi.z;
+}
+
+double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double area = 0.5 * norm(cross(b - a, c - a));
+  const double edges = dot(b - a, b - a) + dot(c - b, c - b) + dot(a - c, a - c);
+  return edges > 0 ? 4 * std::sqrt(3.0) * area / edges : 0;
+}
+
+struct Scratch {
+  std::vector<std::uint32_t> candidates;
+  std::vector<MaterialId> materials;
+};
+
+// The vertices of `face` other than v, in the order that keeps the face's orientation:
+// 3D (a, b) with (a, b, v) a rotation of the face; 2D the other end and whether v is the head.
+struct Opposite {
+  std::uint32_t a = 0, b = 0;
+  bool v_is_head = false;  // 2D: the segment is a -> v
+};
+
+Opposite opposite(const Face& f, std::uint32_t v, int dimension) {
+  if (dimension == 2) return f.vertex[1] == v ? Opposite{f.vertex[0], 0, true} : Opposite{f.vertex[1], 0, false};
+  const int k = f.vertex[0] == v ? 0 : (f.vertex[1] == v ? 1 : 2);
+  return {f.vertex[(k + 1) % 3], f.vertex[(k + 2) % 3], false};
+}
+
+bool has_vertex(const Face& f, std::uint32_t v, int dimension) {
+  return f.vertex[0] == v || f.vertex[1] == v || (dimension == 3 && f.vertex[2] == v);
+}
+
+}  // namespace
+
+struct ActiveInterface::State {
+  const Problem& problem;
+  const Grid& grid;
+  ActiveInterfaceOptions options;
+  Reconstruction mesh;
+  InterfaceMesh topology;
+  FaceHash hash;
+  std::vector<CellVolumes> volumes;
+  std::vector<CellIndex> mixed_cells;
+  Box domain;
+  Vec3 max_step, max_edge, split_extent;
+  double cell_width = 1;  // mean cell size, world units
+  double min_face_size = 0;
+  int sweeps = 0;
+
+  State(const Problem& p, Reconstruction seed_mesh, const ActiveInterfaceOptions& o)
+      : problem(p),
+        grid(p.grid),
+        options(o),
+        mesh(std::move(seed_mesh)),
+        hash(p.grid.bounds().lo, smallest_widths(p.grid) * hash_bin_size, p.grid.dimension) {
+    domain = grid.bounds();
+    const Vec3 h_min = smallest_widths(grid);
+    max_step = h_min * step_limit;
+    max_edge = h_min * edge_extent_limit;
+    split_extent = h_min * subdivision_extent;
+    if (grid.dimension == 2) {
+      max_step.z = 0;
+      max_edge.z = split_extent.z = 1e300;
+    }
+    cell_width = std::pow(grid.domain_volume() / double(grid.cell_count()), 1.0 / grid.dimension);
+    min_face_size = options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
+    snap_to_domain(mesh, domain, snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
+    subdivide_mesh();
+    initialize_volumes();
+    for (CellIndex c = 0; c < grid.cell_count(); ++c)
+      if (is_mixed(problem.fractions.cell(c))) mixed_cells.push_back(c);
+  }
+
+  static Vec3 smallest_widths(const Grid& g) {
+    Vec3 h{1e300, 1e300, 1e300};
+    for (int a = 0; a < 3; ++a)
+      for (std::size_t i = 0; i + 1 < g.nodes[a].size(); ++i) h[a] = std::min(h[a], g.width(a, int(i)));
+    return h;
+  }
+
+  int subdivide_mesh() {
+    SubdivisionOptions s;
+    s.max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
+    s.max_edge_extent = split_extent;
+    const int splits = vamir::mesh::subdivide(mesh, s);
+    topology = interface_mesh(mesh, domain);
+    return splits;
+  }
+
+  void initialize_volumes() {
+    const RegionVolumes initial = region_volumes(grid, mesh);
+    volumes.assign(std::size_t(grid.cell_count()), {});
+    for (CellIndex c = 0; c < grid.cell_count(); ++c) {
+      const auto entries = initial.cell(c);
+      volumes[c].assign(entries.begin(), entries.end());
+    }
+  }
+
+  CellCoord cell_holding(const Vec3& p) const {
+    return {grid.locate(0, p.x), grid.locate(1, p.y), grid.dimension == 3 ? grid.locate(2, p.z) : 0};
+  }
+
+  double fraction_error(CellIndex c, MaterialId m) const {
+    return volume_of(volumes[c], m) / grid.cell_volume(c) - problem.fractions.of(c, m);
+  }
+
+  double error() const {
+    double sum = 0;
+    for (const CellIndex c : mixed_cells) {
+      double worst = 0;
+      for (const auto& e : volumes[c]) worst = std::max(worst, std::abs(fraction_error(c, e.material)));
+      for (const auto& g : problem.fractions.cell(c))
+        worst = std::max(worst, std::abs(fraction_error(c, g.material)));
+      sum += worst;
+    }
+    return mixed_cells.empty() ? 0 : sum / double(mixed_cells.size());
+  }
+
+  Vec3 unit_normal(const Face& f) const {
+    const Vec3& p0 = mesh.points[f.vertex[0]];
+    const Vec3& p1 = mesh.points[f.vertex[1]];
+    Vec3 n = grid.dimension == 3 ? cross(p1 - p0, mesh.points[f.vertex[2]] - p0)
+                                 : Vec3{p1.y - p0.y, p0.x - p1.x, 0};
+    const double l = norm(n);
+    return l > 0 ? n * (1 / l) : Vec3{};
+  }
+
+  // F_int = d - p over the smoothing neighbours (section 5).
+  Vec3 internal_force(std::uint32_t v) const {
+    const auto ring = topology.smoothing[v];
+    if (ring.empty()) return {};
+    Vec3 d;
+    for (const std::uint32_t u : ring) d += mesh.points[u];
+    return d * (1.0 / double(ring.size())) - mesh.points[v];
+  }
+
+  // F_ext(A) = eps(c, A) h_c (mean unit normal into A), world units (see the header).
+  Vec3 external_force(std::uint32_t v, MaterialId material, CellIndex c) const {
+    Vec3 n;
+    int count = 0;
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Face& face = mesh.faces[f];
+      if (face.front == face.back) continue;
+      if (face.front == material) n += unit_normal(face), ++count;
+      if (face.back == material) n -= unit_normal(face), ++count;
+    }
+    if (count == 0) return {};
+    const double h = std::pow(grid.cell_volume(c), 1.0 / grid.dimension);
+    return n * (fraction_error(c, material) * h / double(count));
+  }
+
+  bool face_stays_valid(std::uint32_t v, const Vec3& q) const {
+    const Vec3& p = mesh.points[v];
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Opposite o = opposite(mesh.faces[f], v, grid.dimension);
+      const Vec3& a = mesh.points[o.a];
+      if (grid.dimension == 2) {
+        if (dot(p - a, q - a) <= 0 || norm(q - a) < min_face_size) return false;
+        continue;
+      }
+      const Vec3& b = mesh.points[o.b];
+      const Vec3 n_old = cross(b - a, p - a), n_new = cross(b - a, q - a);
+      if (dot(n_old, n_new) <= 0 || 0.5 * norm(n_new) < min_face_size) return false;
+      const double quality = triangle_quality(a, b, q);
+      if (quality < options.min_quality && quality < triangle_quality(a, b, p)) return false;
+    }
+    return true;
+  }
+
+  bool stays_in_domain(std::uint32_t v, const Vec3& q) const {
+    for (int a = 0; a < grid.dimension; ++a) {
+      if (topology.held_axes[v] & (1u << a)) continue;
+      if (!(q[a] > domain.lo[a] && q[a] < domain.hi[a])) return false;
+    }
+    return true;
+  }
+
+  bool edges_stay_short(std::uint32_t v, const Vec3& q) const {
+    for (const std::uint32_t u : topology.neighbours[v]) {
+      const Vec3& w = mesh.points[u];
+      if (std::abs(q.x - w.x) >= max_edge.x || std::abs(q.y - w.y) >= max_edge.y ||
+          std::abs(q.z - w.z) >= max_edge.z)
+        return false;
+    }
+    return true;
+  }
+
+  Box face_box(const Face& g) const {
+    Box b = bounds_of({mesh.points[g.vertex[0]], mesh.points[g.vertex[1]]});
+    if (grid.dimension == 3) grow(b, mesh.points[g.vertex[2]]);
+    return b;
+  }
+
+  // 3D: whether moving v to q makes one of its faces cross face g or sweep over a vertex of g.
+  bool crosses_3d(std::uint32_t v, const Vec3& q, const Face& g) const {
+    const Vec3& p = mesh.points[v];
+    const std::array<Vec3, 3> gp{mesh.points[g.vertex[0]], mesh.points[g.vertex[1]],
+                                 mesh.points[g.vertex[2]]};
+    const Box gbox = face_box(g);
+    if (overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp)) return true;
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Opposite o = opposite(mesh.faces[f], v, 3);
+      const Vec3 &a = mesh.points[o.a], &b = mesh.points[o.b];
+      if (!overlap(bounds_of({a, b, p, q}), gbox)) continue;
+      const bool shares_a = has_vertex(g, o.a, 3), shares_b = has_vertex(g, o.b, 3);
+      const std::array<Vec3, 3> t{a, b, q};
+      if (!shares_a && !shares_b) {
+        if (segment_meets_triangle(a, q, gp) || segment_meets_triangle(b, q, gp)) return true;
+        for (int k = 0; k < 3; ++k)
+          if (segment_meets_triangle(gp[k], gp[(k + 1) % 3], t)) return true;
+      } else if (shares_a != shares_b) {
+        const std::uint32_t shared = shares_a ? o.a : o.b;
+        if (segment_meets_triangle(shares_a ? b : a, q, gp)) return true;
+        for (int k = 0; k < 3; ++k)
+          if (g.vertex[k] != shared && g.vertex[(k + 1) % 3] != shared &&
+              segment_meets_triangle(gp[k], gp[(k + 1) % 3], t))
+            return true;
+      }
+      for (int k = 0; k < 3; ++k)
+        if (g.vertex[k] != o.a && g.vertex[k] != o.b && point_in_tetrahedron(gp[k], a, b, p, q))
+          return true;
+    }
+    return false;
+  }
+
+  // 2D: the same for segments.
+  bool crosses_2d(std::uint32_t v, const Vec3& q, const Face& g) const {
+    const Vec3& p = mesh.points[v];
+    const Vec3 &g0 = mesh.points[g.vertex[0]], &g1 = mesh.points[g.vertex[1]];
+    const Box gbox = face_box(g);
+    if (overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1)) return true;
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Opposite o = opposite(mesh.faces[f], v, 2);
+      const Vec3& a = mesh.points[o.a];
+      if (!overlap(bounds_of({a, p, q}), gbox)) continue;
+      if (!has_vertex(g, o.a, 2) && segments_meet_2d(a, q, g0, g1)) return true;
+      for (int k = 0; k < 2; ++k)
+        if (g.vertex[k] != o.a && point_in_triangle_2d(mesh.points[g.vertex[k]], a, p, q)) return true;
+    }
+    return false;
+  }
+
+  bool ring_swept_over(std::uint32_t v, const Vec3& q) const {
+    const Vec3& p = mesh.points[v];
+    for (const std::uint32_t u : topology.neighbours[v])
+      for (const std::uint32_t f : topology.vertex_faces[v]) {
+        const Opposite o = opposite(mesh.faces[f], v, grid.dimension);
+        if (u == o.a || (grid.dimension == 3 && u == o.b)) continue;
+        const Vec3& w = mesh.points[u];
+        if (grid.dimension == 3 ? point_in_tetrahedron(w, mesh.points[o.a], mesh.points[o.b], p, q)
+                                : point_in_triangle_2d(w, mesh.points[o.a], p, q))
+          return true;
+      }
+    return false;
+  }
+
+  bool crosses_nearby_faces(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
+    Box box = bounds_of({mesh.points[v], q});
+    for (const std::uint32_t u : topology.neighbours[v]) grow(box, mesh.points[u]);
+    hash.query(box, scratch.candidates);
+    for (const std::uint32_t g : scratch.candidates) {
+      const Face& face = mesh.faces[g];
+      if (has_vertex(face, v, grid.dimension) || !overlap(face_box(face), box)) continue;
+      if (grid.dimension == 3 ? crosses_3d(v, q, face) : crosses_2d(v, q, face)) return true;
+    }
+    return ring_swept_over(v, q);
+  }
+
+  bool acceptable(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
+    if (!stays_in_domain(v, q) || !edges_stay_short(v, q) || !face_stays_valid(v, q)) return false;
+    if (topology.role[v] == VertexRole::boundary_patch) return true;
+    return !crosses_nearby_faces(v, q, scratch);
+  }
+
+  // Moves v to q and updates the volumes of the cells its faces sweep (section 5, Fig. 5c).
+  void apply(std::uint32_t v, const Vec3& q, const CellCoord& block) {
+    const Vec3 p = mesh.points[v];
+    if (topology.role[v] != VertexRole::boundary_patch) {
+      for (const std::uint32_t f : topology.vertex_faces[v]) {
+        const Face& face = mesh.faces[f];
+        const Opposite o = opposite(face, v, grid.dimension);
+        const auto visit = [&](CellIndex c, double volume) {
+          assert(within_block_neighbourhood(c, block));
+          if (face.back >= 0) add_volume(volumes[c], face.back, volume);
+          if (face.front >= 0) add_volume(volumes[c], face.front, -volume);
+        };
+        if (grid.dimension == 3) {
+          clip_tetrahedron(grid, {mesh.points[o.a], mesh.points[o.b], p, q}, visit);
+        } else {
+          const Vec3& a = mesh.points[o.a];
+          clip_triangle(grid, o.v_is_head ? std::array<Vec3, 3>{a, q, p} : std::array<Vec3, 3>{p, q, a},
+                        visit);
+        }
+      }
+    }
+    mesh.points[v] = q;
+  }
+
+  bool within_block_neighbourhood(CellIndex c, const CellCoord& block) const {
+    const CellCoord cell = grid.coord(c);
+    for (int a = 0; a < grid.dimension; ++a)
+      if (cell[a] < 2 * block[a] - 1 || cell[a] > 2 * block[a] + 2) return false;
+    return true;
+  }
+
+  // One update of control point v (section 5): a random material, F, p' = p + F.
+  bool update_vertex(std::uint32_t v, RandomStream& random, double alpha, double beta,
+                     const CellCoord& block, Scratch& scratch) {
+    if (topology.held_axes[v] == 7) return false;
+    auto& materials = scratch.materials;
+    materials.clear();
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      if (mesh.faces[f].front >= 0) materials.push_back(mesh.faces[f].front);
+      if (mesh.faces[f].back >= 0) materials.push_back(mesh.faces[f].back);
+    }
+    std::sort(materials.begin(), materials.end());
+    materials.erase(std::unique(materials.begin(), materials.end()), materials.end());
+    if (materials.empty()) return false;
+    const MaterialId chosen = materials[random.next() % materials.size()];
+
+    const Vec3& p = mesh.points[v];
+    const CellIndex c = grid.index(cell_holding(p));
+    Vec3 force = alpha * internal_force(v) + beta * external_force(v, chosen, c);
+    for (int a = 0; a < 3; ++a)
+      if (topology.held_axes[v] & (1u << a)) force[a] = 0;
+    double scale = 1;
+    for (int a = 0; a < grid.dimension; ++a)
+      if (std::abs(force[a]) > max_step[a]) scale = std::min(scale, max_step[a] / std::abs(force[a]));
+    force *= scale;
+    if (force == Vec3{}) return false;
+    for (int attempt = 0; attempt < move_attempts; ++attempt, force *= 0.5) {
+      Vec3 q = p + force;
+      for (int a = 0; a < 3; ++a)
+        if (topology.held_axes[v] & (1u << a)) q[a] = p[a];
+      if (acceptable(v, q, scratch)) {
+        apply(v, q, block);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  SweepStatistics sweep(double alpha, double beta) {
+    hash.build(mesh, max_step, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
+
+    // Every vertex's block (of the cell holding it now), colour and random rank.
+    const CellCoord cells = grid.cells();
+    const CellCoord blocks{(cells[0] + 1) / 2, (cells[1] + 1) / 2, (cells[2] + 1) / 2};
+    struct Item {
+      std::uint64_t group;  // colour, then block index
+      std::uint64_t rank;
+      std::uint32_t vertex;
+    };
+    std::vector<Item> items(mesh.points.size());
+    tbb::parallel_for(std::size_t(0), mesh.points.size(), [&](std::size_t v) {
+      const CellCoord c = cell_holding(mesh.points[v]);
+      const CellCoord b{c[0] / 2, c[1] / 2, c[2] / 2};
+      const std::uint64_t colour = (b[0] & 1) | ((b[1] & 1) << 1) | ((b[2] & 1) << 2);
+      const std::uint64_t index = b[0] + std::uint64_t(blocks[0]) * (b[1] + std::uint64_t(blocks[1]) * b[2]);
+      items[v] = {(colour << 56) | index, RandomStream(options.random_seed, std::uint64_t(sweeps), v).next(),
+                  std::uint32_t(v)};
+    });
+    tbb::parallel_sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
+      return std::tie(x.group, x.rank, x.vertex) < std::tie(y.group, y.rank, y.vertex);
+    });
+
+    // Runs of one block, then runs of blocks of one colour.
+    std::vector<std::size_t> block_start;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (i == 0 || items[i].group != items[i - 1].group) block_start.push_back(i);
+    block_start.push_back(items.size());
+
+    std::atomic<std::int64_t> attempted{0}, accepted{0};
+    std::size_t first = 0;
+    while (first + 1 < block_start.size()) {
+      const std::uint64_t colour = items[block_start[first]].group >> 56;
+      std::size_t last = first;
+      while (last + 1 < block_start.size() && (items[block_start[last]].group >> 56) == colour) ++last;
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last), [&](const auto& range) {
+        Scratch scratch;
+        std::int64_t tried = 0, moved = 0;
+        for (std::size_t blk = range.begin(); blk != range.end(); ++blk) {
+          const std::uint64_t index = items[block_start[blk]].group & ((std::uint64_t(1) << 56) - 1);
+          const CellCoord block{int(index % blocks[0]), int((index / blocks[0]) % blocks[1]),
+                                int(index / (std::uint64_t(blocks[0]) * blocks[1]))};
+          for (std::size_t i = block_start[blk]; i < block_start[blk + 1]; ++i) {
+            const std::uint32_t v = items[i].vertex;
+            RandomStream random(options.random_seed, std::uint64_t(sweeps), v);
+            random.next();  // the rank drawn above
+            ++tried;
+            moved += update_vertex(v, random, alpha, beta, block, scratch);
+          }
+        }
+        attempted += tried;
+        accepted += moved;
+      });
+      first = last;
+    }
+    ++sweeps;
+    return {attempted.load(), accepted.load()};
+  }
+
+  RegionVolumes region_volume_table() const {
+    RegionVolumes result;
+    for (const auto& cell : volumes) {
+      for (const auto& e : cell)
+        if (e.fraction != 0) result.entries_.push_back(e);
+      result.offsets_.push_back(std::int64_t(result.entries_.size()));
+    }
+    return result;
+  }
+};
+
+namespace {
+
+void check_options(const Problem& problem, const Reconstruction& mesh, const ActiveInterfaceOptions& o) {
+  if (mesh.dimension != problem.grid.dimension)
+    throw UsageError("The seed mesh is " + std::to_string(mesh.dimension) + "D but the grid is " +
+                     std::to_string(problem.grid.dimension) + "D.");
+  const auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw UsageError("Active interface: " + what + ".");
+  };
+  require(std::isfinite(o.alpha) && o.alpha >= 0, "alpha must be a finite number >= 0");
+  require(std::isfinite(o.beta) && o.beta >= 0, "beta must be a finite number >= 0");
+  require(o.tau > 0, "tau must be > 0");
+  require(std::isfinite(o.tolerance) && o.tolerance >= 0, "the tolerance must be >= 0");
+  require(o.max_sweeps >= 0, "max_sweeps must be >= 0");
+  require(o.stall_sweeps >= 1, "stall_sweeps must be >= 1");
+  require(o.anneal_factor > 0 && o.anneal_factor < 1, "anneal_factor must be in (0, 1)");
+  require(o.alpha_anneal_factor >= 0 && o.alpha_anneal_factor < 1,
+          "alpha_anneal_factor must be in [0, 1)");
+  require(o.max_anneals >= 0, "max_anneals must be >= 0");
+  require(o.subdivision_interval >= 1, "subdivision_interval must be >= 1");
+  require(o.min_face_size >= 0 && o.min_quality >= 0, "min_face_size and min_quality must be >= 0");
+}
+
+}  // namespace
+
+ActiveInterface::ActiveInterface(const Problem& problem, Reconstruction seed_mesh,
+                                 const ActiveInterfaceOptions& options) {
+  check_options(problem, seed_mesh, options);
+  state_ = std::make_unique<State>(problem, std::move(seed_mesh), options);
+}
+
+ActiveInterface::~ActiveInterface() = default;
+
+SweepStatistics ActiveInterface::sweep(double alpha, double beta) { return state_->sweep(alpha, beta); }
+int ActiveInterface::subdivide() { return state_->subdivide_mesh(); }
+double ActiveInterface::error() const { return state_->error(); }
+const Reconstruction& ActiveInterface::mesh() const { return state_->mesh; }
+RegionVolumes ActiveInterface::volumes() const { return state_->region_volume_table(); }
+int ActiveInterface::sweeps() const { return state_->sweeps; }
+
+ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
+                                              const ActiveInterfaceOptions& options,
+                                              const Observer& observer) {
+  ActiveInterface interface(problem, std::move(seed_mesh), options);
+  ActiveInterfaceResult result;
+  double alpha = options.alpha, beta = options.beta;
+  double best = interface.error();
+  int stalled = 0, anneals = 0;
+  while (interface.sweeps() < options.max_sweeps && best > options.tolerance) {
+    const SweepStatistics s = interface.sweep(alpha, beta);
+    result.attempted += s.attempted;
+    result.accepted += s.accepted;
+    const double e = interface.error();
+    result.trace.push_back({interface.sweeps(), e});
+    if (observer) observer(result.trace.back());
+    if (e <= options.tolerance) break;
+    if (e < best * (1 - options.stall_improvement)) {
+      best = e;
+      stalled = 0;
+    } else if (++stalled >= options.stall_sweeps) {
+      if (anneals++ == options.max_anneals) break;
+      alpha *= options.alpha_anneal_factor;
+      beta *= options.anneal_factor;
+      best = std::min(best, e);
+      stalled = 0;
+    }
+    if (interface.sweeps() % options.subdivision_interval == 0) interface.subdivide();
+  }
+  result.sweeps = interface.sweeps();
+  result.final_alpha = alpha;
+  result.final_beta = beta;
+  result.mesh = interface.mesh();
+  result.mesh.materials = problem.materials;
+  return result;
+}
+
+}  // namespace vamir::mesh

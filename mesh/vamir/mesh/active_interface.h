@@ -1,0 +1,136 @@
+#pragma once
+// The volume-adaptive active interface (paper section 5): control points of the seed mesh move
+// under a smoothing force and a volume force, while exact per-cell, per-material volumes are kept
+// up to date from the swept triangles (2D) or tetrahedra (3D).
+//
+// One update of control point p (section 5):
+//   F_int = d - p, d the mean of p's smoothing neighbours (interface_mesh.h: junction curves and
+//           domain-boundary lines smooth within themselves);
+//   F_ext(A) = eps(c, A) h_c n_A, c the cell holding p, h_c = volume(c)^(1/dim) its size, eps the
+//           reconstructed minus the given fraction of A in c, n_A the mean of the unit normals of
+//           p's faces carrying A, each oriented into A. The paper calls the force "the oriented
+//           average of the normals"; scaling by h_c puts it in world units so that beta = 1 moves
+//           a cell's interface by about the distance that removes its error in one sweep;
+//   A is one of p's materials (>= 0) drawn at random, F = alpha F_int + beta F_ext(A), p' = p + F,
+//   with the coordinates of held axes (domain-boundary planes, interface_mesh.h) left unchanged
+//   and F scaled down to at most max_step per axis.
+//
+// Volumes: face (a, b, p) moving p -> p' sweeps the signed tetrahedron (a, b, p, p'), positive
+// when p moves along the face's normal (towards its front): its part in each cell (clip.h) is
+// added to the back material and taken from the front (the outside, -1, is not tracked). In 2D
+// the swept triangle is (a, p', p) for a segment a -> p and (p, p', b) for p -> b. The volumes
+// start from vamir::region_volumes of the initial mesh, so they stay equal to the metric's.
+//
+// A move is rejected (and retried with half and a quarter of the step) when it would
+//  - put a free coordinate on or beyond the domain boundary;
+//  - make an edge reach max_edge_extent along an axis;
+//  - flip a face (3D: its normal turns by 90 degrees or more; 2D: the segment reverses), shrink
+//    it below min_face_size, or (3D) bring a triangle below min_quality when it gets worse;
+//  - against every face near the move (a spatial hash of the non-boundary faces): carry p
+//    through the face (segment p p'), make a new face cross it (new edges against the face, the
+//    face's edges against the new face, leaving out contacts at shared vertices), or sweep over
+//    one of its vertices (a vertex strictly inside a swept tetrahedron or triangle); the same
+//    vertex test is made for p's own 1-ring, which catches sheets turning through each other
+//    about a junction edge. Faces lying in the domain boundary are not hashed: no point can
+//    leave the domain, so none can cross them.
+// Vertices whose faces all lie in one domain-boundary plane move within it, sweep no volume and
+// are only checked for flips and degeneracy.
+//
+// Parallel updates (deterministic for any thread count): cells are grouped into blocks of 2 per
+// axis, coloured by the parity of the block coordinates (4 colours in 2D, 8 in 3D). At the start
+// of a sweep every vertex is assigned the block of the cell holding it; the colours run one after
+// another, and within a colour all blocks are updated in parallel, each block's vertices
+// sequentially in an order drawn from (random seed, sweep, vertex). Invariant: every edge is
+// shorter than max_edge_extent = 0.6 and every step at most max_step = 0.25 of the smallest
+// cell width along each axis. Then a moving vertex's 1-ring, its swept region and every face it
+// reads stay within its block grown by one cell, and two blocks of one colour, two cells apart,
+// grown by one cell share no cell: concurrent updates touch disjoint cells and vertices. Each
+// vertex's random choices come from a counter-based stream keyed by (seed, sweep, vertex).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "vamir/problem.h"
+#include "vamir/reconstruction.h"
+#include "vamir/score.h"
+#include "vamir/strategy.h"
+
+namespace vamir::mesh {
+
+/// Parameters of the active interface and their defaults (the one place they are set).
+struct ActiveInterfaceOptions {
+  double alpha = 0.5;  ///< weight of F_int
+  double beta = 0.75;  ///< weight of F_ext; the paper's guide beta = 1.5 alpha (section 7)
+  /// Subdivision threshold (section 5): the longest segment (2D, in cell widths) or the largest
+  /// triangle area (3D, in cell widths squared) before it is split; the cell width is the mean
+  /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision.
+  double tau = 0.5;
+  double tolerance = 1e-5;      ///< stop when the bookkeeping E is at most this (fraction units)
+  int max_sweeps = 400;         ///< cap on sweeps (a sweep: one update attempt per vertex)
+  std::uint64_t random_seed = 1;
+  /// Annealing (section 5: alpha and beta "decreased at a rate relative to the change in
+  /// error"): when the best E has not fallen by stall_improvement (relative) for stall_sweeps
+  /// sweeps, beta is multiplied by anneal_factor and alpha by alpha_anneal_factor. The paper keeps
+  /// alpha proportional to beta; here alpha falls faster, because Laplacian smoothing shrinks
+  /// curved interfaces and a fixed beta / alpha leaves a residual error proportional to alpha /
+  /// beta times the curvature, whereas the interface is already smooth when the error stalls.
+  int stall_sweeps = 8;
+  double stall_improvement = 0.02;
+  double anneal_factor = 0.6;
+  double alpha_anneal_factor = 0.25;
+  int max_anneals = 8;          ///< stop (converged) after this many reductions
+  int subdivision_interval = 10;  ///< sweeps between subdivision passes
+  double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
+  double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
+};
+
+struct SweepStatistics {
+  std::int64_t attempted = 0;  ///< vertices tried
+  std::int64_t accepted = 0;   ///< moves made (after at most two step halvings)
+};
+
+/// The evolving interface with its incremental volumes (state kept across sweeps).
+class ActiveInterface {
+ public:
+  /// Starts from `seed_mesh` (world units, every region closed, domain-boundary faces carrying
+  /// -1 outside). Coordinates within 1e-9 cell widths of the domain boundary are snapped onto it,
+  /// then faces are subdivided to meet tau and the edge-extent invariant.
+  /// \pre problem outlives this object. \throw UsageError when the mesh's dimension differs from
+  /// the grid's, an option is out of range, or a face names a vertex out of range.
+  ActiveInterface(const Problem& problem, Reconstruction seed_mesh,
+                  const ActiveInterfaceOptions& options = {});
+  ~ActiveInterface();
+  ActiveInterface(const ActiveInterface&) = delete;
+  ActiveInterface& operator=(const ActiveInterface&) = delete;
+
+  /// One sweep with the given weights.
+  SweepStatistics sweep(double alpha, double beta);
+  /// A subdivision pass (tau and the invariant); returns the number of edges split.
+  int subdivide();
+  /// The paper's E from the incremental volumes: mean over mixed cells of max_i |eps(c, i)|.
+  double error() const;
+  const Reconstruction& mesh() const;
+  /// The incremental volumes in the metric's layout (entries of exactly 0 omitted).
+  RegionVolumes volumes() const;
+  int sweeps() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+struct ActiveInterfaceResult {
+  Reconstruction mesh;
+  int sweeps = 0;
+  std::vector<TracePoint> trace;  ///< bookkeeping E after each sweep
+  double final_alpha = 0, final_beta = 0;
+  std::int64_t attempted = 0, accepted = 0;
+};
+
+/// Evolves `seed_mesh` until the bookkeeping E reaches options.tolerance, the weights have been
+/// annealed max_anneals times, or max_sweeps sweeps have run; `observer` gets each sweep's E.
+ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
+                                              const ActiveInterfaceOptions& options = {},
+                                              const Observer& observer = {});
+
+}  // namespace vamir::mesh

@@ -1,0 +1,174 @@
+#include "vamir/mesh/interface_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "vamir/error.h"
+
+namespace vamir::mesh {
+namespace {
+
+using Pair = std::pair<std::uint32_t, std::uint32_t>;
+
+IndexLists lists_from_pairs(std::size_t count, std::vector<Pair> pairs) {
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  IndexLists lists;
+  lists.offsets.assign(count + 1, 0);
+  for (const auto& p : pairs) ++lists.offsets[p.first + 1];
+  for (std::size_t i = 0; i < count; ++i) lists.offsets[i + 1] += lists.offsets[i];
+  lists.items.reserve(pairs.size());
+  for (const auto& p : pairs) lists.items.push_back(p.second);
+  return lists;
+}
+
+std::pair<MaterialId, MaterialId> material_pair(const Face& f) {
+  return {std::min(f.front, f.back), std::max(f.front, f.back)};
+}
+
+void check_indices(const Reconstruction& mesh) {
+  const int n = face_vertex_count(mesh.dimension);
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < n; ++k)
+      if (mesh.faces[f].vertex[k] >= mesh.points.size())
+        throw UsageError("Face " + std::to_string(f) + " names vertex " +
+                         std::to_string(mesh.faces[f].vertex[k]) + " but the mesh has " +
+                         std::to_string(mesh.points.size()) + " points.");
+}
+
+std::uint8_t held_axes_of(const Vec3& p, const Box& domain, int dimension) {
+  std::uint8_t held = dimension == 2 ? 4 : 0;
+  for (int a = 0; a < dimension; ++a)
+    if (p[a] == domain.lo[a] || p[a] == domain.hi[a]) held |= std::uint8_t(1u << a);
+  return held;
+}
+
+// An edge (3D) or a vertex (2D) is regular when exactly two faces meet there and both separate
+// the same two materials; everything else is part of a junction.
+struct Incidence {
+  std::uint32_t key_a, key_b;  // the edge's vertices (2D: the vertex twice)
+  std::uint32_t face;
+};
+
+std::vector<char> junction_flags_2d(const Reconstruction& mesh, const IndexLists& vertex_faces) {
+  std::vector<char> junction(mesh.points.size(), 0);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    const auto faces = vertex_faces[v];
+    junction[v] = faces.size() != 2 ||
+                  material_pair(mesh.faces[faces[0]]) != material_pair(mesh.faces[faces[1]]);
+  }
+  return junction;
+}
+
+// 3D: the junction edges as vertex pairs (a < b), and per vertex whether it touches one.
+std::vector<Pair> junction_edges_3d(const Reconstruction& mesh) {
+  std::vector<Incidence> incidences;
+  incidences.reserve(mesh.faces.size() * 3);
+  for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % 3];
+      incidences.push_back({std::min(a, b), std::max(a, b), f});
+    }
+  std::sort(incidences.begin(), incidences.end(), [](const Incidence& x, const Incidence& y) {
+    return std::tie(x.key_a, x.key_b, x.face) < std::tie(y.key_a, y.key_b, y.face);
+  });
+  std::vector<Pair> edges;
+  for (std::size_t i = 0; i < incidences.size();) {
+    std::size_t j = i;
+    while (j < incidences.size() && incidences[j].key_a == incidences[i].key_a &&
+           incidences[j].key_b == incidences[i].key_b)
+      ++j;
+    const bool regular = j - i == 2 && material_pair(mesh.faces[incidences[i].face]) ==
+                                           material_pair(mesh.faces[incidences[i + 1].face]);
+    if (!regular) edges.emplace_back(incidences[i].key_a, incidences[i].key_b);
+    i = j;
+  }
+  return edges;
+}
+
+bool lies_in_one_boundary_plane(const Reconstruction& mesh, std::span<const std::uint32_t> faces,
+                                const Box& domain) {
+  const int n = face_vertex_count(mesh.dimension);
+  for (int a = 0; a < mesh.dimension; ++a)
+    for (const double bound : {domain.lo[a], domain.hi[a]}) {
+      bool all = true;
+      for (const std::uint32_t f : faces)
+        for (int k = 0; k < n && all; ++k) all = mesh.points[mesh.faces[f].vertex[k]][a] == bound;
+      if (all) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
+  check_indices(mesh);
+  const std::size_t count = mesh.points.size();
+  const int n = face_vertex_count(mesh.dimension);
+  InterfaceMesh result;
+  result.dimension = mesh.dimension;
+
+  std::vector<Pair> incident, adjacent;
+  incident.reserve(mesh.faces.size() * n);
+  adjacent.reserve(mesh.faces.size() * n * 2);
+  for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < n; ++k) {
+      const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % n];
+      incident.emplace_back(a, f);
+      adjacent.emplace_back(a, b);
+      adjacent.emplace_back(b, a);
+    }
+  result.vertex_faces = lists_from_pairs(count, std::move(incident));
+  result.neighbours = lists_from_pairs(count, std::move(adjacent));
+
+  result.held_axes.resize(count);
+  for (std::size_t v = 0; v < count; ++v)
+    result.held_axes[v] = held_axes_of(mesh.points[v], domain, mesh.dimension);
+
+  std::vector<char> junction(count, 0);
+  std::vector<Pair> along_junctions;
+  if (mesh.dimension == 3) {
+    for (const auto& [a, b] : junction_edges_3d(mesh)) {
+      junction[a] = junction[b] = 1;
+      along_junctions.emplace_back(a, b);
+      along_junctions.emplace_back(b, a);
+    }
+  } else {
+    junction = junction_flags_2d(mesh, result.vertex_faces);
+  }
+  const IndexLists junction_neighbours = lists_from_pairs(count, std::move(along_junctions));
+
+  result.role.resize(count);
+  std::vector<Pair> smoothing;
+  for (std::uint32_t v = 0; v < count; ++v) {
+    const auto faces = result.vertex_faces[v];
+    if (lies_in_one_boundary_plane(mesh, faces, domain))
+      result.role[v] = VertexRole::boundary_patch;
+    else
+      result.role[v] = junction[v] ? VertexRole::junction : VertexRole::interface;
+    const bool along_curve = mesh.dimension == 3 && junction[v];
+    const auto candidates = along_curve ? junction_neighbours[v] : result.neighbours[v];
+    for (const std::uint32_t u : candidates) {
+      bool on_same_planes = true;
+      for (int a = 0; a < mesh.dimension; ++a)
+        if (result.held_axes[v] & (1u << a))
+          on_same_planes = on_same_planes && mesh.points[u][a] == mesh.points[v][a];
+      if (on_same_planes) smoothing.emplace_back(v, u);
+    }
+  }
+  result.smoothing = lists_from_pairs(count, std::move(smoothing));
+  return result;
+}
+
+void snap_to_domain(Reconstruction& mesh, const Box& domain, double tolerance) {
+  for (Vec3& p : mesh.points)
+    for (int a = 0; a < mesh.dimension; ++a) {
+      if (std::abs(p[a] - domain.lo[a]) <= tolerance) p[a] = domain.lo[a];
+      if (std::abs(p[a] - domain.hi[a]) <= tolerance) p[a] = domain.hi[a];
+    }
+}
+
+}  // namespace vamir::mesh

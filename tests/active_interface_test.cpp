@@ -1,0 +1,246 @@
+// The active interface (paper section 5): incremental volumes against the metric, convergence,
+// orientation, watertightness, determinism across thread counts, subdivision.
+#include "vamir/mesh/active_interface.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <functional>
+
+#include "vamir/mesh/interface_mesh.h"
+#include "vamir/mesh/seed_mesh.h"
+#include "vamir/mesh/subdivision.h"
+#include "vamir/score.h"
+
+namespace vamir::mesh {
+namespace {
+
+// A material id for every point of the domain.
+using Shape = std::function<MaterialId(const Vec3&)>;
+
+// Fractions of `shape` sampled on `samples` points per axis and cell, and a Seed whose subcell
+// labels are the majority of the samples in each subcell (ties to the lower id), so a cell is
+// pure exactly when all its samples agree.
+struct Case {
+  Problem problem;
+  Seed seed;
+};
+
+Case sampled_case(int dimension, int cells, int materials, const Shape& shape, int d = 5,
+                  int per_subcell = 2) {
+  Case c;
+  const CellCoord n{cells, cells, dimension == 3 ? cells : 1};
+  c.problem.grid = make_uniform_grid(dimension, n, {0, 0, 0}, {1.0 / cells, 1.0 / cells, 1.0 / cells});
+  for (int m = 0; m < materials; ++m) c.problem.materials.push_back("m" + std::to_string(m));
+  const Grid& g = c.problem.grid;
+  const int s = d * per_subcell;  // samples per cell axis
+  const int sz = dimension == 3 ? s : 1, dz = dimension == 3 ? d : 1;
+  std::vector<std::vector<MaterialFraction>> fractions(g.cell_count());
+  c.seed.grid = g;
+  c.seed.subdivisions = d;
+  c.seed.cell_material.assign(g.cell_count(), -1);
+  c.seed.subcell_offset.assign(g.cell_count(), -1);
+  c.seed.stage.assign(g.cell_count(), SeedStage::pure);
+  for (CellIndex cell = 0; cell < g.cell_count(); ++cell) {
+    const Box b = g.cell_box(g.coord(cell));
+    std::vector<int> count(materials, 0);
+    std::vector<std::vector<int>> sub(std::size_t(d * d * dz), std::vector<int>(materials, 0));
+    for (int k = 0; k < sz; ++k)
+      for (int j = 0; j < s; ++j)
+        for (int i = 0; i < s; ++i) {
+          const Vec3 p{b.lo.x + (i + 0.5) / s * (b.hi.x - b.lo.x),
+                       b.lo.y + (j + 0.5) / s * (b.hi.y - b.lo.y),
+                       dimension == 3 ? b.lo.z + (k + 0.5) / s * (b.hi.z - b.lo.z) : 0.0};
+          const MaterialId m = shape(p);
+          ++count[m];
+          ++sub[(i / per_subcell) + d * ((j / per_subcell) + d * (dimension == 3 ? k / per_subcell : 0))][m];
+        }
+    int present = 0;
+    for (int m = 0; m < materials; ++m)
+      if (count[m] > 0) {
+        ++present;
+        fractions[cell].push_back({m, double(count[m]) / double(s * s * sz)});
+      }
+    if (present == 1) {
+      c.seed.cell_material[cell] = fractions[cell][0].material;
+      continue;
+    }
+    c.seed.stage[cell] = SeedStage::discrete;
+    c.seed.subcell_offset[cell] = std::int64_t(c.seed.subcell_labels.size());
+    for (const auto& votes : sub)
+      c.seed.subcell_labels.push_back(
+          MaterialId(std::max_element(votes.begin(), votes.end()) - votes.begin()));
+  }
+  c.problem.fractions = Fractions::from_cells(std::move(fractions));
+  return c;
+}
+
+MaterialId disc(const Vec3& p) {
+  return (p.x - 0.5) * (p.x - 0.5) + (p.y - 0.47) * (p.y - 0.47) < 0.3 * 0.3 ? 1 : 0;
+}
+
+// A disc cut in two by a vertical line: outside 0, left 1, right 2 (two triple points).
+MaterialId split_disc(const Vec3& p) {
+  if (disc(p) == 0) return 0;
+  return p.x < 0.53 ? 1 : 2;
+}
+
+MaterialId ball(const Vec3& p) {
+  const Vec3 d = p - Vec3{0.5, 0.48, 0.52};
+  return dot(d, d) < 0.3 * 0.3 ? 1 : 0;
+}
+
+// Bookkeeping volumes against the metric's, as fractions of the cell volume.
+double largest_volume_difference(const Problem& problem, const ActiveInterface& interface) {
+  const RegionVolumes exact = region_volumes(problem.grid, interface.mesh());
+  const RegionVolumes kept = interface.volumes();
+  double worst = 0;
+  for (CellIndex c = 0; c < problem.grid.cell_count(); ++c) {
+    const double v = problem.grid.cell_volume(c);
+    for (MaterialId m = 0; m < problem.material_count(); ++m)
+      worst = std::max(worst, std::abs(exact.of(c, m) - kept.of(c, m)) / v);
+  }
+  return worst;
+}
+
+TEST(ActiveInterface, IncrementalVolumesEqualTheMetric2D) {
+  const Case c = sampled_case(2, 8, 3, split_disc);
+  ActiveInterface interface(c.problem, seed_mesh(c.seed));
+  EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-12);
+  for (int i = 0; i < 6; ++i) interface.sweep(0.5, 0.75);
+  interface.subdivide();
+  for (int i = 0; i < 4; ++i) interface.sweep(0.5, 0.75);
+  EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-9);
+}
+
+TEST(ActiveInterface, IncrementalVolumesEqualTheMetric3D) {
+  const Case c = sampled_case(3, 5, 2, ball);
+  ActiveInterface interface(c.problem, seed_mesh(c.seed));
+  for (int i = 0; i < 4; ++i) interface.sweep(0.5, 0.75);
+  EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-9);
+}
+
+TEST(ActiveInterface, ErrorFallsAndTheMeshStaysClosed2D) {
+  const Case c = sampled_case(2, 10, 3, split_disc);
+  const Reconstruction start = seed_mesh(c.seed);
+  const double e0 = score(c.problem, start).e_mixed;
+  ActiveInterfaceOptions options;
+  options.max_sweeps = 150;
+  const ActiveInterfaceResult r = evolve_active_interface(c.problem, start, options);
+  const Score s = score(c.problem, r.mesh);
+  EXPECT_LT(s.e_mixed, e0 / 4);
+  EXPECT_LT(s.e_mixed, 0.01);
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(s.partition_defect, 1e-9);
+  EXPECT_LT(mean_normal_angle(r.mesh), mean_normal_angle(start));
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_NEAR(r.trace.back().error, s.e_mixed, 1e-9);
+}
+
+// Every interface face of the disc must keep the outside (0) on the side its normal points to
+// when that is its front: an inverted face would point inwards.
+TEST(ActiveInterface, FacesKeepTheirOrientation2D) {
+  const Case c = sampled_case(2, 10, 2, disc);
+  ActiveInterfaceOptions options;
+  options.max_sweeps = 100;
+  const Reconstruction out = evolve_active_interface(c.problem, seed_mesh(c.seed), options).mesh;
+  int checked = 0;
+  for (const Face& f : out.faces) {
+    if (f.front < 0 || f.back < 0) continue;
+    const Vec3 p = out.points[f.vertex[0]], q = out.points[f.vertex[1]];
+    const Vec3 normal{q.y - p.y, p.x - q.x, 0};
+    const Vec3 outward = 0.5 * (p + q) - Vec3{0.5, 0.47, 0};
+    EXPECT_EQ(dot(normal, outward) > 0, f.front == 0);
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(ActiveInterface, ErrorFallsAndTheMeshStaysClosed3D) {
+  const Case c = sampled_case(3, 6, 2, ball);
+  const Reconstruction start = seed_mesh(c.seed);
+  const double e0 = score(c.problem, start).e_mixed;
+  ActiveInterfaceOptions options;
+  options.max_sweeps = 40;
+  const ActiveInterfaceResult r = evolve_active_interface(c.problem, start, options);
+  const Score s = score(c.problem, r.mesh);
+  EXPECT_LT(s.e_mixed, e0 / 3);
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(mean_normal_angle(r.mesh), mean_normal_angle(start));
+  for (const Face& f : r.mesh.faces) {
+    if (f.front < 0 || f.back < 0) continue;
+    const Vec3 a = r.mesh.points[f.vertex[0]], b = r.mesh.points[f.vertex[1]],
+               d = r.mesh.points[f.vertex[2]];
+    const Vec3 outward = (1.0 / 3) * (a + b + d) - Vec3{0.5, 0.48, 0.52};
+    EXPECT_EQ(dot(cross(b - a, d - a), outward) > 0, f.front == 0);
+  }
+}
+
+TEST(ActiveInterface, SameResultForOneAndTwoThreads) {
+  const Case c = sampled_case(3, 6, 2, ball);
+  ActiveInterfaceOptions options;
+  options.max_sweeps = 12;
+  Reconstruction one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = evolve_active_interface(c.problem, seed_mesh(c.seed), options).mesh;
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = evolve_active_interface(c.problem, seed_mesh(c.seed), options).mesh;
+  }
+  ASSERT_EQ(one.points.size(), two.points.size());
+  ASSERT_EQ(one.faces.size(), two.faces.size());
+  bool identical = true;
+  for (std::size_t i = 0; i < one.points.size(); ++i) identical = identical && one.points[i] == two.points[i];
+  EXPECT_TRUE(identical);
+  options.random_seed = 2;
+  const Reconstruction other = evolve_active_interface(c.problem, seed_mesh(c.seed), options).mesh;
+  bool differs = other.points.size() != one.points.size();
+  for (std::size_t i = 0; !differs && i < one.points.size(); ++i) differs = !(one.points[i] == other.points[i]);
+  EXPECT_TRUE(differs);
+}
+
+TEST(Subdivision, SplitsLongEdgesAndKeepsVolumes) {
+  const Case c = sampled_case(3, 4, 2, ball);
+  Reconstruction mesh = seed_mesh(c.seed);
+  const RegionVolumes before = region_volumes(c.problem.grid, mesh);
+  const std::size_t faces = mesh.faces.size();
+  SubdivisionOptions options;
+  options.max_face_size = 0.3 * 0.05 * 0.05 * 0.5;  // 0.3 of a subcell half-square
+  EXPECT_GT(subdivide(mesh, options), 0);
+  EXPECT_GE(mesh.faces.size(), 4 * faces);
+  const RegionVolumes after = region_volumes(c.problem.grid, mesh);
+  for (CellIndex cell = 0; cell < c.problem.grid.cell_count(); ++cell)
+    for (MaterialId m = 0; m < 2; ++m) EXPECT_NEAR(before.of(cell, m), after.of(cell, m), 1e-15);
+  EXPECT_EQ(score(c.problem, mesh).open_edges, 0);
+}
+
+TEST(InterfaceMesh, HoldsBoundaryVerticesAndSmoothsCurvesWithinThemselves) {
+  // A 2x1 square domain split by the vertical segment x = 1: materials 0 | 1.
+  Reconstruction m;
+  m.dimension = 2;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}, {1, 0.5, 0}};
+  const auto segment = [](std::uint32_t a, std::uint32_t b, MaterialId front, MaterialId back) {
+    return Face{{a, b, b}, front, back};
+  };
+  // The boundary runs counter-clockwise, so its normals point out of the domain.
+  m.faces = {segment(0, 1, -1, 0), segment(1, 2, -1, 1), segment(2, 3, -1, 1),
+             segment(3, 4, -1, 1), segment(4, 5, -1, 0), segment(5, 0, -1, 0),
+             segment(1, 6, 1, 0),  segment(6, 4, 1, 0)};
+  const InterfaceMesh t = interface_mesh(m, Box{{0, 0, 0}, {2, 1, 1}});
+  EXPECT_EQ(t.held_axes[0], 1 | 2 | 4);  // a corner
+  EXPECT_EQ(t.held_axes[1], 2 | 4);      // on y = 0, free along x
+  EXPECT_EQ(t.held_axes[6], 4);
+  EXPECT_EQ(t.role[1], VertexRole::junction);
+  EXPECT_EQ(t.role[6], VertexRole::interface);
+  // Vertex 1 (interface meets the bottom edge) smooths along the bottom edge only.
+  const auto s1 = t.smoothing[1];
+  EXPECT_EQ(std::vector<std::uint32_t>(s1.begin(), s1.end()), (std::vector<std::uint32_t>{0, 2}));
+  const auto s6 = t.smoothing[6];
+  EXPECT_EQ(std::vector<std::uint32_t>(s6.begin(), s6.end()), (std::vector<std::uint32_t>{1, 4}));
+}
+
+}  // namespace
+}  // namespace vamir::mesh
