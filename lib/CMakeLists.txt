@@ -36,6 +36,15 @@ vamir_warnings(vamir_io)
 # The paper's analytic cases.
 add_library(vamir_cases STATIC
   vamir/cases.cpp
+  vamir/cases_common.cpp
+  vamir/cases_heightfield.cpp
+  vamir/cases_junction.cpp
+  vamir/cases_letter.cpp
+  vamir/cases_measure.cpp
+  vamir/cases_polytope.cpp
+  vamir/cases_spheres.cpp
+  vamir/cases_swirler.cpp
+  vamir/cases_voronoi.cpp
 )
 target_link_libraries(vamir_cases PUBLIC vamir_model vamir_geometry PRIVATE Freetype::Freetype)
 vamir_warnings(vamir_cases)

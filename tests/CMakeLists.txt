@@ -10,6 +10,7 @@ function(vamir_test name)
 endfunction()
 
 vamir_test(model_test vamir_model)
+vamir_test(cases_test vamir_cases)
 vamir_test(fraction_io_test vamir_io)
 vamir_test(picture_test vamir_picture PNG::PNG)
 vamir_test(active_interface_test vamir::mesh)

@@ -1,0 +1,45 @@
+// junction: four materials meeting where two circular interfaces cross (paper Fig. 6, bottom).
+// Every cell's parts are convex (disks and their lens cut by the cell) or differences of such,
+// with areas in closed form (disks_rectangle_area).
+#include <cmath>
+
+#include "vamir/cases_common.h"
+#include "vamir/cases_measure.h"
+#include "vamir/cases_models.h"
+
+namespace vamir {
+
+std::array<Disk, 2> models::junction_disks() {
+  // Centres placed so the circles cross at right angles, bulging into different quadrants, and
+  // the second crossing falls near (-0.445, -0.296), outside the square.
+  constexpr double centres[2][2] = {{-0.35, 0.55}, {0.45, -0.40}};
+  std::array<Disk, 2> disks;
+  for (int d = 0; d < 2; ++d) {
+    const double x = centres[d][0], y = centres[d][1];
+    disks[d] = {x, y, std::hypot(junction_point.x - x, junction_point.y - y)};
+  }
+  return disks;
+}
+
+namespace generators {
+
+Problem junction_case(int resolution) {
+  const std::array<Disk, 2> disks = models::junction_disks();
+  Problem p;
+  p.grid = unit_grid(2, resolution, "case junction");
+  p.materials = {"outside", "first", "second", "both"};
+  p.fractions =
+      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+        const Box b = p.grid.cell_box(c);
+        const Rect cell{b.lo.x, b.lo.y, b.hi.x, b.hi.y};
+        const double area = p.grid.cell_volume(c);
+        const double first = disk_rectangle_area(cell, disks[0]) / area;
+        const double second = disk_rectangle_area(cell, disks[1]) / area;
+        const double both = disks_rectangle_area(cell, disks) / area;
+        out = {{0, 1 - first - second + both}, {1, first - both}, {2, second - both}, {3, both}};
+      });
+  return p;
+}
+
+}  // namespace generators
+}  // namespace vamir
