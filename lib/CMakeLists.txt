@@ -16,6 +16,7 @@ vamir_warnings(vamir_model)
 # Exact clipping and the metric.
 add_library(vamir_geometry STATIC
   vamir/clip.cpp
+  vamir/score.cpp
 )
 target_link_libraries(vamir_geometry PUBLIC vamir_model)
 vamir_warnings(vamir_geometry)

@@ -15,6 +15,8 @@ vamir_test(fraction_io_test vamir_io)
 vamir_test(picture_test vamir_picture PNG::PNG)
 vamir_test(active_interface_test vamir::mesh)
 vamir_test(strategy_test vamir::mesh)
+vamir_test(clip_test vamir_geometry)
+vamir_test(score_test vamir_geometry)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)
@@ -27,3 +29,5 @@ vamir_warnings(fraction_io_roundtrip_tool)
 add_test(NAME vtk_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback_test.py $<TARGET_FILE:fraction_io_roundtrip_tool>)
 set_tests_properties(vtk_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+add_subdirectory(bench)

@@ -14,11 +14,22 @@ using CellVolumeVisitor = FunctionRef<void(CellIndex, double)>;
 
 /// 3D: visits every cell the tetrahedron overlaps with the signed volume of its part there; the
 /// sign is that of det(b - a, c - a, d - a) / 6, and the visited volumes sum to the tetrahedron's
-/// signed volume (to floating-point accuracy). Parts outside the grid are dropped. Robust when
-/// faces or vertices lie exactly on cell planes (no part is counted twice or lost).
+/// signed volume (to floating-point accuracy: a few ulps of (longest edge)^3 / 6). Parts outside
+/// the grid are dropped. Robust when faces or vertices lie exactly on cell planes (no part is
+/// counted twice or lost).
+///
+/// Each cell is visited at most once per call, in no promised order; cells whose part has
+/// exactly zero volume (only touched) are not visited, and a tetrahedron of zero volume visits
+/// nothing. The tetrahedron is cut along the grid planes of x, then y, then z (Powell and Abel
+/// 2015: a polyhedron of three-neighbour vertices, cut by planes, measured by face traversal);
+/// one that lies in a single cell costs one determinant. No heap allocation; safe to call from
+/// many threads at once.
+/// \throw std::logic_error only if an internal fixed-size buffer overflows, which exact convex
+/// geometry rules out (a piece has at most 16 vertices; the buffer holds 64).
 void clip_tetrahedron(const Grid& grid, const std::array<Vec3, 4>& tet, CellVolumeVisitor visit);
 
-/// 2D: the same for a triangle in the xy-plane (z ignored); signed area, positive when
+/// 2D: the same for a triangle in the xy-plane (z ignored, and the grid's z extent too): visits
+/// cell (i, j, 0) with the signed area of the triangle's part in it, positive when the triangle is
 /// counter-clockwise.
 void clip_triangle(const Grid& grid, const std::array<Vec3, 3>& tri, CellVolumeVisitor visit);
 

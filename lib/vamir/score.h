@@ -29,6 +29,24 @@ class RegionVolumes {
 /// Exact volumes of every material region in every cell of `grid`. Each face adds its signed
 /// contribution to the region on its back (outward normal) and subtracts it from its front.
 /// Deterministic for any thread count.
+///
+/// Method: the divergence theorem with prisms projected along the last grid axis (z in 3D, y in
+/// 2D) onto the grid's bottom plane. Each face's projection is clipped to the column footprints;
+/// in the layers the face passes through the linear height is integrated exactly over the clipped
+/// polygon (segment), and the layers wholly beneath it get its signed projected area times their
+/// width, accumulated per column and swept down once. Cost: linear in the face-cell crossings
+/// plus the output size.
+///
+/// Faces may extend beyond the grid: the parts outside the grid's footprint are dropped, the parts
+/// above its top fill the layers beneath them and the parts below its bottom reach no cell, so a
+/// closed region that leaves the domain still gets its exact volume in every cell. A region that
+/// is not closed (see Score::open_edges) gets the volume of its faces' prisms, i.e. a crack leaks
+/// down its column. Volumes are exact to rounding: a cell a region does not reach may carry a
+/// volume of a few ulps of the cell volume where the region's faces above it do not cancel
+/// bit for bit.
+/// \throw UsageError when the reconstruction's dimension differs from the grid's, a face names a
+/// vertex that does not exist or a material below -1 or at or above max_materials, or the grid
+/// exceeds the size limits of limits.h.
 RegionVolumes region_volumes(const Grid& grid, const Reconstruction& reconstruction);
 
 struct MaterialVolume {
@@ -42,11 +60,14 @@ struct Score {
   double e_max = 0;             ///< max over all cells of max_i |eps(c, i)|
   double e_all = 0;             ///< mean over all cells of max_i |eps(c, i)|
   double partition_defect = 0;  ///< max over cells of |sum_i reconstructed fraction - 1|
-  std::int64_t open_edges = 0;  ///< edges (3D) or endpoints (2D) where a region is not closed
-  double crack_measure = 0;     ///< total length (3D) of open edges; count of open endpoints (2D)
+  /// Undirected edges (3D) or vertices (2D), matched by vertex index, where for some material the
+  /// uses by its faces oriented outward (as given for the back material, reversed for the front)
+  /// do not cancel; 0 when every region is closed.
+  std::int64_t open_edges = 0;
+  double crack_measure = 0;  ///< total length (3D) of open edges; count of open endpoints (2D)
   CellIndex mixed_cells = 0;
   std::int64_t faces = 0;
-  std::int64_t vertices = 0;
+  std::int64_t vertices = 0;              ///< points of the reconstruction
   std::vector<MaterialVolume> materials;  ///< indexed by material id
   std::vector<double> cell_error;         ///< max_i |eps(c, i)| per cell, for pseudocolor
 };
@@ -57,10 +78,17 @@ struct Score {
 Score score(const Problem& problem, const Reconstruction& reconstruction);
 
 /// Per-cell max_i |eps(c, i)| and the summary figures from already computed volumes.
-Score score(const Problem& problem, const Reconstruction& reconstruction, const RegionVolumes& volumes);
+/// Mixed cells are those of the given fractions (vamir::is_mixed). Sums are compensated and run
+/// in a fixed order, so the figures do not depend on the thread count.
+/// \throw UsageError as above, or when `volumes` or the fractions do not have the grid's cells.
+Score score(const Problem& problem, const Reconstruction& reconstruction,
+            const RegionVolumes& volumes);
 
 /// Smoothness: the mean angle (radians) between the normals of faces sharing an edge (3D) or a
-/// vertex (2D) and separating the same two materials, oriented consistently. 0 for a plane.
+/// vertex (2D) and separating the same two materials, oriented consistently (towards the higher
+/// material id). Every two such faces at an edge (vertex) make one sample; degenerate faces and
+/// faces with the same material on both sides are skipped. 0 for a plane or without samples.
+/// \throw UsageError when a face names a vertex that does not exist.
 double mean_normal_angle(const Reconstruction& reconstruction);
 
 }  // namespace vamir

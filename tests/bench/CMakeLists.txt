@@ -1,0 +1,6 @@
+# Benchmarks (Google Benchmark); run by hand, not part of the test suite.
+find_package(benchmark REQUIRED)
+
+add_executable(metric_bench metric_bench.cpp)
+target_link_libraries(metric_bench PRIVATE vamir_geometry benchmark::benchmark)
+vamir_warnings(metric_bench)
