@@ -4,10 +4,11 @@ find_package(OpenMesh REQUIRED)
 
 # The seed interface mesh built from the Seed's subcell labels.
 add_library(vamir_mesh STATIC
+  vamir/mesh/region_surfaces.cpp
   vamir/mesh/seed_mesh.cpp
 )
 target_include_directories(vamir_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vamir_mesh PUBLIC vamir::core PRIVATE OpenMeshCore OpenMeshTools)
+target_link_libraries(vamir_mesh PUBLIC vamir::core OpenMeshCore PRIVATE OpenMeshTools)
 target_compile_definitions(vamir_mesh PRIVATE _USE_MATH_DEFINES)
 vamir_warnings(vamir_mesh)
 
