@@ -373,9 +373,10 @@ TEST(Junction, RegionAreasInClosedForm) {
                         segment_area(d[1], 1, second_right, 0, second_left);
   // The lens in the square: corner (0, 0), the first arc up to the junction, the second arc back
   // to the left side.
-  const double both = polygon_area({{0, 0}, {first_bottom, 0}, {0.5, 0.5}, {0, second_left}}) +
-                      segment_area(d[0], first_bottom, 0, 0.5, 0.5) +
-                      segment_area(d[1], 0.5, 0.5, 0, second_left);
+  const Vec3 j = models::junction_point;
+  const double both = polygon_area({{0, 0}, {first_bottom, 0}, {j.x, j.y}, {0, second_left}}) +
+                      segment_area(d[0], first_bottom, 0, j.x, j.y) +
+                      segment_area(d[1], j.x, j.y, 0, second_left);
   for (const int n : {20, 37}) {
     const auto v = material_volumes(generate_case("junction", {.resolution = n}));
     EXPECT_NEAR(v[3], both, 1e-14) << n;
@@ -383,10 +384,19 @@ TEST(Junction, RegionAreasInClosedForm) {
     EXPECT_NEAR(v[2], second - both, 1e-14) << n;
     EXPECT_NEAR(v[0], 1 - first - second + both, 1e-14) << n;
   }
-  // With an odd resolution the junction is inside the centre cell: four materials meet there.
-  const Problem odd = generate_case("junction", {.resolution = 21});
-  EXPECT_EQ(material_count(odd.fractions.cell(odd.grid.index({10, 10, 0}))), 4);
-  EXPECT_EQ(summarize(odd).max_materials_per_cell, 4);
+  // As in the paper, the junction is inside a cell of the default grid: four materials meet there.
+  const Problem p = generate_case("junction");
+  EXPECT_EQ(material_count(p.fractions.cell(p.grid.index({10, 10, 0}))), 4);
+  EXPECT_EQ(summarize(p).max_materials_per_cell, 4);
+}
+
+TEST(LetterA, MissingFontIsAnInputError) {
+  try {
+    models::letter_a_outline("no/such/DejaVuSerif.ttf");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fonts-dejavu-core"), std::string::npos);
+  }
 }
 
 TEST(LetterA, AreaOfTheOutlineWithItsCounterAsAHole) {

@@ -1,9 +1,11 @@
 // The registry of the analytic cases: names, descriptions, defaults and the checks that run before
 // anything is allocated. The generators live in cases_*.cpp; notes on accuracy:
-// - sphere-box, spheres, bubble: closed-form ball-box volumes (cases_measure.h), relative error
-//   below 1e-12 of a cell at the default resolutions.
-// - letter-a, junction, heightfield, voronoi, swirler: exact for their model (polygon, disks,
-//   piecewise-linear terrain, convex polytopes) to rounding, about 1e-15 of a cell.
+// - sphere-box, spheres, bubble: closed-form ball-box volumes (cases_measure.h) with an error of
+//   about 1e-19 (radius / cell edge)^3 of a cell: below 1e-14 at the default resolutions, 1e-12
+//   at 512^3.
+// - letter-a, junction, heightfield, voronoi, swirler: exact for their model (the glyph's polygon,
+//   disks, the piecewise-linear terrain, convex polytopes and disks) to rounding, about 1e-15 of
+//   a cell.
 #include "vamir/cases.h"
 
 #include <array>
@@ -58,13 +60,13 @@ constexpr std::array<CaseEntry, 8> entries = {{
      Shape::square, 20, 2,
      [](const CaseSize& s) { return generators::letter_a_case(s.resolution); }},
     {"junction",
-     "two circles crossing at the square's centre, four materials meeting there: outside, first, "
-     "second, both; 20^2 cells",
+     "two circles crossing near the square's centre, inside the centre cell of the 20^2 grid, "
+     "four materials meeting there: outside, first, second, both; 20^2 cells",
      Shape::square, 20, 4,
      [](const CaseSize& s) { return generators::junction_case(s.resolution); }},
     {"heightfield",
-     "water over a smooth piecewise-linear terrain in [0,1]^2 x [0,0.1], layers thickening "
-     "upwards; materials water, ground; 258^2 x 10 cells (--res scales x and y)",
+     "water over a terrain of smooth bumps (linear between grid nodes) in [0,1]^2 x [0,0.1], "
+     "layers thickening upwards; materials water, ground; 258^2 x 10 cells (--res sets x and y)",
      Shape::layered, 258, 2,
      [](const CaseSize& s) { return generators::heightfield_case(s.resolution); }},
     {"swirler",

@@ -28,8 +28,8 @@ using CellFractions = FunctionRef<void(const CellCoord&, std::vector<MaterialFra
 
 /// Calls `cell_fractions` for every cell, in parallel over rows of cells (the result does not
 /// depend on the thread count), clamps each fraction to [0, 1], drops those below fraction_noise
-/// and renormalizes the cell.
-Fractions collect_fractions(const Grid& grid, CellFractions cell_fractions);
+/// and renormalizes the cell. Material ids are in [0, materials).
+Fractions collect_fractions(const Grid& grid, int materials, CellFractions cell_fractions);
 
 // One generator per case, at a resolution already checked against the limits.
 Problem sphere_box_case(int resolution);

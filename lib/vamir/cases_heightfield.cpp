@@ -65,8 +65,8 @@ Problem generators::heightfield_case(int resolution) {
     for (int i = 0; i < nodes; ++i)
       height[std::size_t(j) * nodes + i] = heightfield_terrain(xy[i], xy[j]);
   const auto& z = p.grid.nodes[2];
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const auto h = [&](int di, int dj) {
           return height[std::size_t(c[1] + dj) * nodes + c[0] + di];
         };

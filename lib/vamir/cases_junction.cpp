@@ -10,8 +10,9 @@
 namespace vamir {
 
 std::array<Disk, 2> models::junction_disks() {
-  // Centres placed so the circles cross at right angles, bulging into different quadrants, and
-  // the second crossing falls near (-0.445, -0.296), outside the square.
+  // Centres placed so the circles cross nearly at right angles, the first leaving the square
+  // through its bottom and top, the second through its sides, and the second crossing far outside
+  // the square.
   constexpr double centres[2][2] = {{-0.35, 0.55}, {0.45, -0.40}};
   std::array<Disk, 2> disks;
   for (int d = 0; d < 2; ++d) {
@@ -28,8 +29,8 @@ Problem junction_case(int resolution) {
   Problem p;
   p.grid = unit_grid(2, resolution, "case junction");
   p.materials = {"outside", "first", "second", "both"};
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const Box b = p.grid.cell_box(c);
         const Rect cell{b.lo.x, b.lo.y, b.hi.x, b.hi.y};
         const double area = p.grid.cell_volume(c);

@@ -35,11 +35,11 @@ struct FontLibrary {
 
 struct FontFace {
   FT_Face handle = nullptr;
-  FontFace(FT_Library library, const char* file) {
+  FontFace(FT_Library library, const std::string& file) {
     if (!std::filesystem::exists(file))
       throw InputError(letter_source + ": the font file " + file +
                        " (DejaVu Serif, Debian package fonts-dejavu-core) is missing");
-    if (const FT_Error error = FT_New_Face(library, file, 0, &handle))
+    if (const FT_Error error = FT_New_Face(library, file.c_str(), 0, &handle))
       throw InputError(letter_source + ": FreeType cannot read the font file " + file + " (error " +
                        std::to_string(error) + ")");
   }
@@ -155,27 +155,26 @@ std::vector<double> winding_areas(const Grid& grid,
 
 }  // namespace
 
-std::vector<std::vector<Vec3>> models::letter_a_outline() {
+std::vector<std::vector<Vec3>> models::letter_a_outline(const std::string& font_file) {
   FontLibrary library;
-  FontFace face(library.handle, letter_font_file);
+  FontFace face(library.handle, font_file);
   if (const FT_Error error =
           FT_Load_Char(face.handle, 'A', FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP))
-    throw InputError(letter_source + ": FreeType cannot load the glyph 'A' of " + letter_font_file +
+    throw InputError(letter_source + ": FreeType cannot load the glyph 'A' of " + font_file +
                      " (error " + std::to_string(error) + ")");
   FT_Outline* outline = &face.handle->glyph->outline;
   FT_BBox box;
   FT_Outline_Get_BBox(outline, &box);
   const double width = double(box.xMax - box.xMin), height = double(box.yMax - box.yMin);
   if (outline->n_contours < 1 || !(width > 0) || !(height > 0))
-    throw InputError(letter_source + ": the glyph 'A' of " + letter_font_file + " is empty");
+    throw InputError(letter_source + ": the glyph 'A' of " + font_file + " is empty");
   OutlineBuilder b;
   b.scale = 0.9 / std::max(width, height);
   b.centre_x = 0.5 * double(box.xMin + box.xMax);
   b.centre_y = 0.5 * double(box.yMin + box.yMax);
   const FT_Outline_Funcs funcs = {move_to, line_to, conic_to, cubic_to, 0, 0};
   if (FT_Outline_Decompose(outline, &funcs, &b))
-    throw InputError(letter_source + ": FreeType cannot decompose the glyph 'A' of " +
-                     letter_font_file);
+    throw InputError(letter_source + ": FreeType cannot decompose the glyph 'A' of " + font_file);
   // Decomposition closes every contour back to its first point; polygons are implicitly closed.
   for (auto& contour : b.contours)
     if (contour.size() > 1 && contour.back() == contour.front()) contour.pop_back();
@@ -202,8 +201,8 @@ Problem generators::letter_a_case(int resolution) {
       throw InputError(msg.str());
     }
   }
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const double letter = area[p.grid.index(c)] / p.grid.cell_volume(c);
         out = {{0, 1 - letter}, {1, letter}};
       });

@@ -4,6 +4,7 @@
 // World units: the unit square or cube unless a model states otherwise.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "vamir/cases_measure.h"
@@ -31,10 +32,11 @@ inline constexpr Vec3 bubble_centre{0.5, 0.5, 0.45};
 inline constexpr double bubble_radius = 0.25;
 inline constexpr double bubble_surface_z = 0.72;
 
-// junction (Fig. 6, bottom): two disks whose circles cross at the centre of the unit square, so
-// that four materials meet there: outside both (0), in the first only (1), in the second only
-// (2), in both (3). Their second crossing lies outside the square.
-inline constexpr Vec3 junction_point{0.5, 0.5, 0};
+// junction (Fig. 6, bottom): two disks whose circles cross near the centre of the unit square,
+// inside a cell of the default 20 x 20 grid (as in the paper, where the centre cell holds four
+// materials), so that four materials meet there: outside both (0), in the first only (1), in the
+// second only (2), in both (3). Their second crossing lies outside the square.
+inline constexpr Vec3 junction_point{0.515, 0.52, 0};
 std::array<Disk, 2> junction_disks();
 
 // heightfield (after Fig. 8): water (material 0) over ground (material 1) below the terrain
@@ -91,6 +93,6 @@ inline constexpr const char* letter_font_file = "/usr/share/fonts/truetype/dejav
 /// Closed polygons (x, y, 0) whose winding number is 1 inside the letter and 0 elsewhere; the
 /// counter is a contour of opposite orientation. Curved outline pieces (none in this glyph) are
 /// flattened to within 1e-10. \throw InputError when the font file is missing or unreadable.
-std::vector<std::vector<Vec3>> letter_a_outline();
+std::vector<std::vector<Vec3>> letter_a_outline(const std::string& font_file = letter_font_file);
 
 }  // namespace vamir::models

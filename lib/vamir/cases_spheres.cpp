@@ -32,8 +32,8 @@ Problem sphere_box_case(int resolution) {
   Problem p;
   p.grid = unit_grid(3, resolution, "case sphere-box");
   p.materials = {"empty", "box", "sphere"};
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const Box cell = p.grid.cell_box(c);
         const double volume = p.grid.cell_volume(c);
         const Box in_box = common_box(cell, sphere_box_box);
@@ -51,8 +51,8 @@ Problem spheres_case(int resolution) {
   Problem p;
   p.grid = unit_grid(3, resolution, "case spheres");
   p.materials = {"empty", "shell1", "shell2", "shell3", "shell4", "shell5"};
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const Box cell = p.grid.cell_box(c);
         const double volume = p.grid.cell_volume(c);
         double inner = 0;
@@ -71,8 +71,8 @@ Problem bubble_case(int resolution) {
   Problem p;
   p.grid = unit_grid(3, resolution, "case bubble");
   p.materials = {"gas", "liquid"};
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const Box cell = p.grid.cell_box(c);
         const double volume = p.grid.cell_volume(c);
         // The bubble lies wholly below the surface, so the liquid is the part below it minus the

@@ -107,8 +107,8 @@ Problem generators::swirler_case(int resolution) {
   Problem p;
   p.grid = unit_grid(3, resolution, "case swirler");
   p.materials = {"gas", "burner"};
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const Box cell = p.grid.cell_box(c);
         const Rect rect{cell.lo.x, cell.lo.y, cell.hi.x, cell.hi.y};
         double solid = 0;

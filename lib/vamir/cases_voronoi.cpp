@@ -156,8 +156,8 @@ Problem generators::voronoi_case(int resolution, int site_count, std::uint64_t s
         owner[std::size_t(row) * n + i] = bins.nearest({nodes[i], nodes[row % n], nodes[row / n]});
   });
 
-  p.fractions =
-      collect_fractions(p.grid, [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
+  p.fractions = collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& c, std::vector<MaterialFraction>& out) {
         const auto corner = [&](int di, int dj, int dk) {
           return owner[(std::size_t(c[2] + dk) * n + c[1] + dj) * n + c[0] + di];
         };
