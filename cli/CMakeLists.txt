@@ -2,8 +2,10 @@ add_executable(vamir
   main.cpp
   generate_command.cpp
   info_command.cpp
+  reconstruct_command.cpp
   report.cpp
   score_command.cpp
+  strategies.cpp
 )
 target_link_libraries(vamir PRIVATE vamir::core vamir::mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
 vamir_warnings(vamir)

@@ -25,10 +25,12 @@ namespace {
 // Fractions of the smallest cell width along each axis (the parallel invariant, see the header).
 constexpr double edge_extent_limit = 0.6;
 constexpr double subdivision_extent = 0.5;
-constexpr double step_limit = 0.25;
+constexpr double step_limit = 0.1;
 constexpr double hash_bin_size = 0.5;
 constexpr double snap_tolerance = 1e-9;
 constexpr int move_attempts = 3;
+// Moves shorter than this many mean cell widths are not made (converged or flat regions).
+constexpr double negligible_step = 1e-12;
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -66,15 +68,16 @@ double volume_of(const CellVolumes& cell, MaterialId m) {
   return 0;
 }
 
-Box bounds_of(std::initializer_list<Vec3> points) {
-  Box b{*points.begin(), *points.begin()};
-  for (const Vec3& p : points)
-    for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
-  return b;
+void grow(Box& b, const Vec3& p) {
+  b.lo.x = std::min(b.lo.x, p.x), b.hi.x = std::max(b.hi.x, p.x);
+  b.lo.y = std::min(b.lo.y, p.y), b.hi.y = std::max(b.hi.y, p.y);
+  b.lo.z = std::min(b.lo.z, p.z), b.hi.z = std::max(b.hi.z, p.z);
 }
 
-void grow(Box& b, const Vec3& p) {
-  for (int a = 0; a < 3; ++a) b.lo[a] = std::min(b.lo[a], p[a]), b.hi[a] = std::max(b.hi[a], p[a]);
+Box bounds_of(std::initializer_list<Vec3> points) {
+  Box b{*points.begin(), *points.begin()};
+  for (const Vec3& p : points) grow(b, p);
+  return b;
 }
 
 bool overlap(const Box& x, const Box& y) {
@@ -88,9 +91,17 @@ double triangle_quality(const Vec3& a, const Vec3& b, const Vec3& c) {
   return edges > 0 ? 4 * std::sqrt(3.0) * area / edges : 0;
 }
 
+// One face of the moving vertex: its other vertices (see Opposite) and the box of its sweep.
+struct SweptFace {
+  std::uint32_t a = 0, b = 0;
+  bool v_is_head = false;
+  Box box;
+};
+
 struct Scratch {
   std::vector<std::uint32_t> candidates;
   std::vector<MaterialId> materials;
+  std::vector<SweptFace> swept;
 };
 
 // The vertices of `face` other than v, in the order that keeps the face's orientation:
@@ -272,16 +283,15 @@ struct ActiveInterface::State {
   }
 
   // 3D: whether moving v to q makes one of its faces cross face g or sweep over a vertex of g.
-  bool crosses_3d(std::uint32_t v, const Vec3& q, const Face& g) const {
+  bool crosses_3d(std::uint32_t v, const Vec3& q, const Face& g, const Box& gbox,
+                  const Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const std::array<Vec3, 3> gp{mesh.points[g.vertex[0]], mesh.points[g.vertex[1]],
                                  mesh.points[g.vertex[2]]};
-    const Box gbox = face_box(g);
     if (overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp)) return true;
-    for (const std::uint32_t f : topology.vertex_faces[v]) {
-      const Opposite o = opposite(mesh.faces[f], v, 3);
+    for (const SweptFace& o : scratch.swept) {
+      if (!overlap(o.box, gbox)) continue;
       const Vec3 &a = mesh.points[o.a], &b = mesh.points[o.b];
-      if (!overlap(bounds_of({a, b, p, q}), gbox)) continue;
       const bool shares_a = has_vertex(g, o.a, 3), shares_b = has_vertex(g, o.b, 3);
       const std::array<Vec3, 3> t{a, b, q};
       if (!shares_a && !shares_b) {
@@ -304,15 +314,14 @@ struct ActiveInterface::State {
   }
 
   // 2D: the same for segments.
-  bool crosses_2d(std::uint32_t v, const Vec3& q, const Face& g) const {
+  bool crosses_2d(std::uint32_t v, const Vec3& q, const Face& g, const Box& gbox,
+                  const Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const Vec3 &g0 = mesh.points[g.vertex[0]], &g1 = mesh.points[g.vertex[1]];
-    const Box gbox = face_box(g);
     if (overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1)) return true;
-    for (const std::uint32_t f : topology.vertex_faces[v]) {
-      const Opposite o = opposite(mesh.faces[f], v, 2);
+    for (const SweptFace& o : scratch.swept) {
+      if (!overlap(o.box, gbox)) continue;
       const Vec3& a = mesh.points[o.a];
-      if (!overlap(bounds_of({a, p, q}), gbox)) continue;
       if (!has_vertex(g, o.a, 2) && segments_meet_2d(a, q, g0, g1)) return true;
       for (int k = 0; k < 2; ++k)
         if (g.vertex[k] != o.a && point_in_triangle_2d(mesh.points[g.vertex[k]], a, p, q)) return true;
@@ -320,11 +329,10 @@ struct ActiveInterface::State {
     return false;
   }
 
-  bool ring_swept_over(std::uint32_t v, const Vec3& q) const {
+  bool ring_swept_over(std::uint32_t v, const Vec3& q, const Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     for (const std::uint32_t u : topology.neighbours[v])
-      for (const std::uint32_t f : topology.vertex_faces[v]) {
-        const Opposite o = opposite(mesh.faces[f], v, grid.dimension);
+      for (const SweptFace& o : scratch.swept) {
         if (u == o.a || (grid.dimension == 3 && u == o.b)) continue;
         const Vec3& w = mesh.points[u];
         if (grid.dimension == 3 ? point_in_tetrahedron(w, mesh.points[o.a], mesh.points[o.b], p, q)
@@ -335,15 +343,28 @@ struct ActiveInterface::State {
   }
 
   bool crosses_nearby_faces(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
-    Box box = bounds_of({mesh.points[v], q});
-    for (const std::uint32_t u : topology.neighbours[v]) grow(box, mesh.points[u]);
+    const Vec3& p = mesh.points[v];
+    scratch.swept.clear();
+    Box box = bounds_of({p, q});
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Opposite o = opposite(mesh.faces[f], v, grid.dimension);
+      SweptFace s{o.a, o.b, o.v_is_head, bounds_of({p, q, mesh.points[o.a]})};
+      if (grid.dimension == 3) grow(s.box, mesh.points[o.b]);
+      grow(box, s.box.lo);
+      grow(box, s.box.hi);
+      scratch.swept.push_back(s);
+    }
     hash.query(box, scratch.candidates);
     for (const std::uint32_t g : scratch.candidates) {
       const Face& face = mesh.faces[g];
-      if (has_vertex(face, v, grid.dimension) || !overlap(face_box(face), box)) continue;
-      if (grid.dimension == 3 ? crosses_3d(v, q, face) : crosses_2d(v, q, face)) return true;
+      if (has_vertex(face, v, grid.dimension)) continue;
+      const Box gbox = face_box(face);
+      if (!overlap(gbox, box)) continue;
+      if (grid.dimension == 3 ? crosses_3d(v, q, face, gbox, scratch)
+                              : crosses_2d(v, q, face, gbox, scratch))
+        return true;
     }
-    return ring_swept_over(v, q);
+    return ring_swept_over(v, q, scratch);
   }
 
   bool acceptable(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
@@ -407,7 +428,7 @@ struct ActiveInterface::State {
     for (int a = 0; a < grid.dimension; ++a)
       if (std::abs(force[a]) > max_step[a]) scale = std::min(scale, max_step[a] / std::abs(force[a]));
     force *= scale;
-    if (force == Vec3{}) return false;
+    if (norm(force) <= negligible_step * cell_width) return false;
     for (int attempt = 0; attempt < move_attempts; ++attempt, force *= 0.5) {
       Vec3 q = p + force;
       for (int a = 0; a < 3; ++a)

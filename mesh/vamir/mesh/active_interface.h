@@ -41,7 +41,7 @@
 // of a sweep every vertex is assigned the block of the cell holding it; the colours run one after
 // another, and within a colour all blocks are updated in parallel, each block's vertices
 // sequentially in an order drawn from (random seed, sweep, vertex). Invariant: every edge is
-// shorter than max_edge_extent = 0.6 and every step at most max_step = 0.25 of the smallest
+// shorter than max_edge_extent = 0.6 and every step at most max_step = 0.1 of the smallest
 // cell width along each axis. Then a moving vertex's 1-ring, its swept region and every face it
 // reads stay within its block grown by one cell, and two blocks of one colour, two cells apart,
 // grown by one cell share no cell: concurrent updates touch disjoint cells and vertices. Each

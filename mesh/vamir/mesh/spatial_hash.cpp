@@ -43,6 +43,7 @@ void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
   const int n = face_vertex_count(mesh.dimension);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
   entries.reserve(faces.size() * 4);
+  first_bin_.assign(mesh.faces.size(), {});
   for (const std::uint32_t f : faces) {
     Vec3 lo = mesh.points[mesh.faces[f].vertex[0]], hi = lo;
     for (int k = 1; k < n; ++k) {
@@ -52,6 +53,7 @@ void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
     const int i0 = bin_of(0, lo.x - margin.x), i1 = bin_of(0, hi.x + margin.x);
     const int j0 = bin_of(1, lo.y - margin.y), j1 = bin_of(1, hi.y + margin.y);
     const int k0 = bin_of(2, lo.z - margin.z), k1 = bin_of(2, hi.z + margin.z);
+    first_bin_[f] = {i0, j0, k0};
     for (int k = k0; k <= k1; ++k)
       for (int j = j0; j <= j1; ++j)
         for (int i = i0; i <= i1; ++i) entries.emplace_back(key(i, j, k), f);
@@ -101,10 +103,13 @@ void FaceHash::query(const Box& box, std::vector<std::uint32_t>& out) const {
       for (int i = i0; i <= i1; ++i) {
         std::uint32_t count = 0;
         const std::uint32_t* faces = find(key(i, j, k), count);
-        out.insert(out.end(), faces, faces + count);
+        // A face is reported from the first bin of the query that it occupies, so only once.
+        for (std::uint32_t n = 0; n < count; ++n) {
+          const auto& first = first_bin_[faces[n]];
+          if (std::max(first[0], i0) == i && std::max(first[1], j0) == j && std::max(first[2], k0) == k)
+            out.push_back(faces[n]);
+        }
       }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 }  // namespace vamir::mesh

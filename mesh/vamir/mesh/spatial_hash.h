@@ -1,6 +1,7 @@
 #pragma once
 // A static spatial hash of faces by bounding box, rebuilt once per sweep of the active interface
 // and read concurrently during it.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -26,8 +27,8 @@ class FaceHash {
     build_from(mesh, margin, selected);
   }
 
-  /// Appends to `out` every stored face whose grown box may overlap `query` (each face once,
-  /// ascending). `out` is cleared first.
+  /// Puts into `out` (cleared first) every stored face whose grown box may overlap `query`, each
+  /// once, in a deterministic order.
   void query(const Box& query, std::vector<std::uint32_t>& out) const;
 
  private:
@@ -44,6 +45,7 @@ class FaceHash {
   };
   std::vector<Slot> table_;  // open addressing, power-of-two size
   std::vector<std::uint32_t> faces_;
+  std::vector<std::array<int, 3>> first_bin_;  // per face: the lowest bin it occupies
 };
 
 }  // namespace vamir::mesh
