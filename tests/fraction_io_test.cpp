@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "vamir/error.h"
@@ -236,6 +237,18 @@ TEST_F(FractionIo, LegacyScalarsWithoutPrefixAreMaterials) {
   EXPECT_EQ(p.fields[2].values, (std::vector<double>{2, 5}));
 }
 
+TEST_F(FractionIo, NumbersBeyondTheRangeOfDoubles) {
+  const std::string file = write_text(
+      "range.vtk",
+      "# vtk DataFile Version 3.0\nfoo\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 3 2 1\n"
+      "CELL_DATA 2\nFIELD f 3\nvf_a 1 2 double\n1 0\nvf_b 1 2 double\n1e-320 1\n"
+      "t 1 2 double\n1e999 -1e999\n");
+  const Problem p = read_fractions(file);
+  EXPECT_EQ(p.fractions.of(0, 1), 1e-320);
+  EXPECT_EQ(p.fields[0].values[0], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(p.fields[0].values[1], -std::numeric_limits<double>::infinity());
+}
+
 TEST_F(FractionIo, PrefixedArraysAreMaterialsAndTheRestFields) {
   const std::string file = write_text(
       "prefixed.vtk",
@@ -407,6 +420,11 @@ TEST_F(FractionIo, MalformedFilesFailWithTheFileAndTheProblem) {
            "format=\"binary\">CAAAAAAAAAAAAPA/AAAAAAAA8D8=</DataArray>" +
            image_end,
        "declares 8 bytes"},
+      {"<VTKFile type=\"ImageData\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">"
+       "<ImageData WholeExtent=\"0 2 0 1 0 0\"><Piece><CellData><DataArray type=\"Float64\" "
+       "Name=\"a\" format=\"binary\">AgAAAAAAAAD4/////////xgAAAAAAAAACgAAAAAAAAAKAAAAAAAAAA==" +
+           std::string(40, 'A') + "</DataArray>" + image_end,
+       "compression header"},
       {image + "<DataArray type=\"Float64\" Name=\"a\" format=\"appended\" offset=\"0\"/>" +
            image_end,
        "no AppendedData"},

@@ -18,15 +18,23 @@
 //  3. Otherwise every floating-point, one-component cell array is a material named after the
 //     array; integer arrays (vtkGhostType, ids) and multi-component arrays are fields.
 // Fields keep their names; a multi-component field array becomes one field per component, named
-// `<array>_<component name>` (or `<array>_<i>`). Point data and dataset-level field data are
-// read past and ignored. vamir writes rule 1 (multi_component layout) or rule 2
+// `<array>_<component name>` (or `<array>_<i>`). Point data, dataset-level field data and string
+// arrays are read past and ignored. vamir writes rule 1 (multi_component layout) or rule 2
 // (array_per_material layout), so its files read back whatever their fields are called.
 //
 // Encodings read: legacy ASCII and BINARY (big-endian); XML ascii, inline base64 binary and
 // appended data (raw or base64) with header_type UInt32 or UInt64, either byte order, uncompressed
 // or compressed with vtkZLibDataCompressor; Int8..UInt64, Float32 and Float64 arrays. Only a
 // single Piece covering the whole extent is read (what serial VTK writers produce). vamir writes
-// Float64 values, UInt64 headers, little-endian XML, uncompressed.
+// Float64 values (ASCII in shortest round-trip form), UInt64 headers, little-endian XML,
+// uncompressed; legacy files get STRUCTURED_POINTS for uniform grids, RECTILINEAR_GRID otherwise,
+// and all arrays in one CELL_DATA FIELD block (which VTK readers load without options), component
+// names as METADATA COMPONENT_NAMES.
+//
+// Truncation: every declared size is checked against limits.h and against what the rest of the
+// file can hold before anything is allocated, and a legacy word or line cut by the end of the file
+// is an error (VTK ends every line with a newline). Legacy files have no end marker, though: one
+// cut exactly before the METADATA block of its last array is a valid file without component names.
 #include <string>
 #include <string_view>
 #include <vector>

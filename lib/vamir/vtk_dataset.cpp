@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <charconv>
+#include <cstdlib>
 #include <cstring>
 
 #include "vamir/error.h"
@@ -139,6 +140,16 @@ Vec3 uniform_spacing(const Grid& grid) {
 const std::vector<double>& written_nodes(const Grid& grid, int axis) {
   static const std::vector<double> flat_z{0.0};
   return grid.dimension == 2 && axis == 2 ? flat_z : grid.nodes[axis];
+}
+
+std::optional<double> to_double(std::string_view text) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (end != text.data() + text.size() || text.empty()) return std::nullopt;
+  if (ec == std::errc()) return value;
+  if (ec != std::errc::result_out_of_range) return std::nullopt;
+  const std::string copy(text);
+  return std::strtod(copy.c_str(), nullptr);
 }
 
 std::string format_double(double value) {

@@ -4,7 +4,9 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vamir/grid.h"
@@ -70,6 +72,10 @@ Vec3 uniform_origin(const Grid& grid);
 Vec3 uniform_spacing(const Grid& grid);
 /// The node coordinates VTK writes per axis (2D: z is {0}).
 const std::vector<double>& written_nodes(const Grid& grid, int axis);
+
+/// The number `text` spells in full, or nullopt. Values beyond the range of doubles read as
+/// infinities, values below it as (subnormal) numbers near 0, as strtod reads them.
+std::optional<double> to_double(std::string_view text);
 
 /// Shortest text that reads back as the same double.
 std::string format_double(double value);

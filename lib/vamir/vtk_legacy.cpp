@@ -156,7 +156,7 @@ class LegacyReader {
     const std::size_t begin = pos_;
     const std::size_t end = in_.find('\n', pos_);
     if (end == std::string_view::npos) fail("the file ends inside a line (truncated?)");
-    pos_ = std::min(end + 1, in_.size());
+    pos_ = end + 1;
     std::string_view l = in_.substr(begin, end - begin);
     if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
     return l;
@@ -215,14 +215,12 @@ class LegacyReader {
       if (pos_ >= in_.size())
         fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(count) +
              " values of array '" + array + "'");
-      const std::string_view t_ = token("a value");
-      double value = 0;
-      const auto [end, ec] = std::from_chars(t_.data(), t_.data() + t_.size(), value);
-      if ((ec != std::errc() && ec != std::errc::result_out_of_range) ||
-          end != t_.data() + t_.size())
+      const std::string_view word = token("a value");
+      const std::optional<double> value = to_double(word);
+      if (!value)
         fail("value " + std::to_string(i) + " of the " + std::to_string(count) + " of array '" +
-             array + "' is '" + std::string(t_.substr(0, 40)) + "', not a number");
-      if (out) out[i] = value;
+             array + "' is '" + std::string(word.substr(0, 40)) + "', not a number");
+      if (out) out[i] = *value;
     }
   }
 
@@ -243,7 +241,7 @@ class LegacyReader {
       const int prefix = std::array<int, 4>{8, 4, 2, 1}[first >> 6];
       if (std::size_t(prefix) > in_.size() - pos_)
         fail("the file ends inside string array '" + array + "'");
-      std::uint64_t length = first & (prefix == 8 ? 0x00 : 0x3F);
+      std::uint64_t length = first & 0x3F;
       for (int b = 1; b < prefix; ++b)
         length = (length << 8) | static_cast<unsigned char>(in_[pos_ + b]);
       pos_ += prefix;
@@ -315,7 +313,7 @@ class LegacyReader {
              std::to_string(tuples_expected) + " cells or points");
       if (tuples_expected < 0) {
         start_data();
-        if (components < 0 || tuples < 0 || components * tuples > available(t))
+        if (components < 0 || tuples < 0 || (components > 0 && tuples > available(t) / components))
           fail("FIELD array '" + name + "' declares more values than the file holds");
         values(t, components * tuples, nullptr, name);
         metadata(nullptr);

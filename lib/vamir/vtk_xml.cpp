@@ -298,14 +298,13 @@ class XmlReader {
       if (p == end)
         fail("array '" + a.name + "' has " + std::to_string(i) + " values where " +
              std::to_string(a.values.size()) + " are needed");
-      const auto [next, ec] = std::from_chars(p, end, a.values[i]);
-      if ((ec != std::errc() && ec != std::errc::result_out_of_range) ||
-          (next < end && !is_space(*next))) {
-        const char* stop = std::find_if(p, end, is_space);
+      const char* stop = std::find_if(p, end, is_space);
+      const std::optional<double> value = to_double(std::string_view(p, std::size_t(stop - p)));
+      if (!value)
         fail("value " + std::to_string(i) + " of array '" + a.name + "' is '" +
              std::string(p, std::min<std::size_t>(std::size_t(stop - p), 40)) + "', not a number");
-      }
-      p = next;
+      a.values[i] = *value;
+      p = stop;
     }
     while (p < end && is_space(*p)) ++p;
     if (p != end)
@@ -349,6 +348,18 @@ class XmlReader {
     decode_into(s, type, 0, a.values.size(), a);
   }
 
+  // True when `blocks` blocks of `block_size` bytes, the last of `last`, hold exactly `needed`
+  // bytes of whole elements; written with divisions so that hostile sizes cannot overflow.
+  static bool describes(std::uint64_t blocks, std::uint64_t block_size, std::uint64_t last,
+                        std::size_t element, std::uint64_t needed) {
+    if (blocks == 0) return needed == 0;
+    if (block_size == 0 || block_size % element != 0 || last > block_size || last % element != 0)
+      return false;
+    if (blocks == 1) return last == needed;
+    return block_size <= needed && blocks - 1 <= (needed - last) / block_size &&
+           (blocks - 1) * block_size + last == needed;
+  }
+
   // vtkZLibDataCompressor: a header [blocks, block size, last block size (0: full), compressed
   // size of each block], then the zlib streams of the blocks.
   void compressed_values(BinaryStream& s, VtkScalar type, VtkCellArray& a) const {
@@ -358,10 +369,7 @@ class XmlReader {
     const std::uint64_t needed = a.values.size() * std::uint64_t(size_of(type));
     const std::uint64_t last = last_size == 0 ? block_size : last_size;
     const std::size_t element = std::size_t(size_of(type));
-    if (blocks > s.remaining_bound() ||
-        (blocks > 0 &&
-         (block_size == 0 || block_size % element || last > block_size || last % element)) ||
-        (blocks == 0 ? 0 : (blocks - 1) * block_size + last) != needed)
+    if (!describes(blocks, block_size, last, element, needed) || blocks > s.remaining_bound())
       fail("the compression header of array '" + a.name + "' does not describe its " +
            std::to_string(needed) + " bytes");
     std::vector<std::uint64_t> compressed(blocks);
