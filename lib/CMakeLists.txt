@@ -25,6 +25,11 @@ vamir_warnings(vamir_geometry)
 add_library(vamir_io STATIC
   vamir/base64.cpp
   vamir/fraction_io.cpp
+  vamir/mesh_scanner.cpp
+  vamir/polydata_ply.cpp
+  vamir/polydata_surface.cpp
+  vamir/polydata_vtk.cpp
+  vamir/polydata_vtp.cpp
   vamir/reconstruction_io.cpp
   vamir/vtk_dataset.cpp
   vamir/vtk_legacy.cpp

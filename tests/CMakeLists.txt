@@ -12,6 +12,7 @@ endfunction()
 vamir_test(model_test vamir_model)
 vamir_test(cases_test vamir_cases)
 vamir_test(fraction_io_test vamir_io)
+vamir_test(reconstruction_io_test vamir_io)
 vamir_test(picture_test vamir_picture PNG::PNG)
 vamir_test(seed_mesh_test vamir::mesh)
 vamir_test(active_interface_test vamir::mesh)
@@ -30,5 +31,13 @@ vamir_warnings(fraction_io_roundtrip_tool)
 add_test(NAME vtk_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback_test.py $<TARGET_FILE:fraction_io_roundtrip_tool>)
 set_tests_properties(vtk_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Reconstruction files read back by VTK itself, and VTK's polydata read by vamir, in Debian's Python.
+add_executable(reconstruction_io_tool reconstruction_io_tool.cpp)
+target_link_libraries(reconstruction_io_tool PRIVATE vamir_io nlohmann_json::nlohmann_json)
+vamir_warnings(reconstruction_io_tool)
+add_test(NAME vtk_polydata_readback_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_polydata_readback_test.py $<TARGET_FILE:reconstruction_io_tool>)
+set_tests_properties(vtk_polydata_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_subdirectory(bench)

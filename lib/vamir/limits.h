@@ -17,6 +17,12 @@ inline constexpr std::int64_t max_materials = 1 << 16;
 /// Largest accepted product cells x materials for formats that store every material densely.
 inline constexpr std::int64_t max_dense_values = std::int64_t(1) << 31;
 
+/// Largest accepted number of points, of faces (or cells), and of vertex references in all cells
+/// together, in a mesh file (about 6 GiB of points at the point limit).
+inline constexpr std::int64_t max_mesh_points = std::int64_t(1) << 28;
+inline constexpr std::int64_t max_mesh_faces = std::int64_t(1) << 28;
+inline constexpr std::int64_t max_mesh_indices = std::int64_t(1) << 30;
+
 /// Validation tolerances (see validate.h): fractions below -negative_tolerance are rejected; sums
 /// further than sum_tolerance from 1 are rejected; smaller deviations are renormalized.
 inline constexpr double negative_tolerance = 1e-6;
