@@ -9,6 +9,8 @@
 #include <numeric>
 #include <random>
 
+#include "vamir/axis_split.h"
+
 using namespace vamir;
 
 namespace {
@@ -476,6 +478,30 @@ TEST(ClipTriangle, LatticeTrianglesOnGridLinesAreConsistent) {
     });
     if (inside) {
       EXPECT_NEAR(total(v), area, 1e-15 * scale) << "trial " << trial;
+    }
+  }
+}
+
+TEST(AxisSplit, FastLocateMatchesGridLocate) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-0.3, 1.3);
+  for (int trial = 0; trial < 20; ++trial) {
+    Grid g = random_grid(3, rng, 3 + trial * 3, 0, 1);
+    if (trial % 4 == 0) {  // strongly graded: the guess is far off
+      for (double& x : g.nodes[0]) x = x * x * x;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      for (double x : g.nodes[axis]) {
+        EXPECT_EQ(detail::locate(g, axis, x), g.locate(axis, x));
+        EXPECT_EQ(detail::locate(g, axis, std::nextafter(x, -1.0)),
+                  g.locate(axis, std::nextafter(x, -1.0)));
+        EXPECT_EQ(detail::locate(g, axis, std::nextafter(x, 2.0)),
+                  g.locate(axis, std::nextafter(x, 2.0)));
+      }
+      for (int k = 0; k < 200; ++k) {
+        const double x = u(rng);
+        EXPECT_EQ(detail::locate(g, axis, x), g.locate(axis, x));
+      }
     }
   }
 }

@@ -50,41 +50,37 @@ Columns columns_of(const Grid& grid) {
   return {2, std::int64_t(n[0]) * n[1], n[2]};
 }
 
-// One face's share of one material in one column. In `partial` lists the value is the volume in
-// the layer; in `below` lists it is a signed projected area, to be multiplied by the width of
-// every layer 0..layer.
+// One face's share in one column, added to its back material and subtracted from its front
+// material (the normal points out of the back region; the outside, -1, is not recorded). A
+// `partial` value is the volume in the layer; a `below` value is a signed projected area, to be
+// multiplied by the width of every layer 0..layer.
 struct Contribution {
+  enum Kind : std::uint8_t { partial, below };
   std::uint32_t column;
   std::uint16_t layer;
-  std::uint16_t material;
+  Kind kind;
+  MaterialId back, front;
   double value;
 };
 
-struct Contributions {
-  std::vector<Contribution> partial, below;
-};
-
-// Adds a face's values to its back material and subtracts them from its front material (the
-// normal points out of the back region); the outside is not recorded.
 class FaceSink {
  public:
-  FaceSink(Contributions& out, MaterialId back, MaterialId front)
+  FaceSink(std::vector<Contribution>& out, MaterialId back, MaterialId front)
       : out_(out), back_(back), front_(front) {}
 
-  void partial(std::int64_t column, int layer, double value) {
-    emit(out_.partial, column, layer, value);
+  void partial(std::int64_t column, int layer, double volume) {
+    emit(Contribution::partial, column, layer, volume);
   }
-  void below(std::int64_t column, int layer, double area) { emit(out_.below, column, layer, area); }
+  void below(std::int64_t column, int layer, double area) {
+    emit(Contribution::below, column, layer, area);
+  }
 
  private:
-  void emit(std::vector<Contribution>& list, std::int64_t column, int layer, double value) {
-    if (back_ >= 0)
-      list.push_back({std::uint32_t(column), std::uint16_t(layer), std::uint16_t(back_), value});
-    if (front_ >= 0)
-      list.push_back({std::uint32_t(column), std::uint16_t(layer), std::uint16_t(front_), -value});
+  void emit(Contribution::Kind kind, std::int64_t column, int layer, double value) {
+    out_.push_back({std::uint32_t(column), std::uint16_t(layer), kind, back_, front_, value});
   }
 
-  Contributions& out_;
+  std::vector<Contribution>& out_;
   MaterialId back_, front_;
 };
 
@@ -144,7 +140,7 @@ void add_column_piece(const Grid& grid, const Columns& columns, const Piece& pie
       free_slot ^= 1;
     }
   } else {
-    first = grid.locate(axis, lo);
+    first = detail::locate(grid, axis, lo);
     if (first > 0) sink.below(column, first - 1, projected_measure(piece));
   }
   const int last =
@@ -195,11 +191,11 @@ void add_segment(const Grid& grid, const Columns& columns, const Vec3& p, const 
   });
 }
 
-Contributions face_contributions(const Grid& grid, const Columns& columns, const Reconstruction& r,
-                                 std::size_t begin, std::size_t end) {
-  Contributions out;
-  out.partial.reserve(4 * (end - begin));
-  out.below.reserve(2 * (end - begin));
+std::vector<Contribution> face_contributions(const Grid& grid, const Columns& columns,
+                                             const Reconstruction& r, std::size_t begin,
+                                             std::size_t end) {
+  std::vector<Contribution> out;
+  out.reserve(3 * (end - begin));
   for (std::size_t f = begin; f < end; ++f) {
     const Face& face = r.faces[f];
     if (face.front == face.back) continue;
@@ -220,91 +216,98 @@ struct ByColumn {
   std::vector<Contribution> items;
 };
 
-ByColumn group_by_column(std::int64_t column_count, std::vector<Contributions>& chunks,
-                         std::vector<Contribution> Contributions::*list) {
+ByColumn group_by_column(std::int64_t column_count,
+                         std::vector<std::vector<Contribution>>& chunks) {
   ByColumn g;
   g.start.assign(column_count + 1, 0);
   for (const auto& chunk : chunks)
-    for (const auto& c : chunk.*list) ++g.start[c.column + 1];
+    for (const auto& c : chunk) ++g.start[c.column + 1];
   for (std::int64_t i = 0; i < column_count; ++i) g.start[i + 1] += g.start[i];
   g.items.resize(g.start.back());
   std::vector<std::int64_t> cursor(g.start.begin(), g.start.end() - 1);
   for (auto& chunk : chunks) {
-    for (const auto& c : chunk.*list) g.items[cursor[c.column]++] = c;
-    std::vector<Contribution>().swap(chunk.*list);
+    for (const auto& c : chunk) g.items[cursor[c.column]++] = c;
+    std::vector<Contribution>().swap(chunk);
   }
   return g;
 }
 
-bool by_material(const Contribution& a, const Contribution& b) { return a.material < b.material; }
-
-// The records of one column, sorted by material (stably: face order within a material).
-void column_records(const ByColumn& g, std::int64_t column, std::vector<Contribution>& out) {
-  out.assign(g.items.begin() + g.start[column], g.items.begin() + g.start[column + 1]);
-  if (!std::is_sorted(out.begin(), out.end(), by_material))
-    std::stable_sort(out.begin(), out.end(), by_material);
-}
-
-// Resolves one column: per material (in increasing order), the partial volumes plus the
-// accumulated projected area above each layer times its width, swept from the top down; calls
-// emit(cell, material, volume) for every nonzero volume.
+// Resolves one column: for each material in it (in increasing order), the partial volumes plus
+// the accumulated projected area above each layer times its width, swept from the top down;
+// calls emit(cell, material, volume) for every nonzero volume. Each (cell, material) sum runs in
+// face order.
 class ColumnResolver {
  public:
-  ColumnResolver(const Grid& grid, const Columns& columns, const ByColumn& partial,
-                 const ByColumn& below)
-      : z_(grid.nodes[columns.axis]),
-        columns_(columns),
-        partial_(partial),
-        below_(below),
-        layer_partial_(columns.layers, 0.0),
-        layer_below_(columns.layers, 0.0) {}
+  ColumnResolver(const Grid& grid, const Columns& columns, const ByColumn& records)
+      : z_(grid.nodes[columns.axis]), columns_(columns), records_(records) {}
 
   template <class Emit>
   void resolve(std::int64_t column, Emit&& emit) {
-    if (partial_.start[column] == partial_.start[column + 1] &&
-        below_.start[column] == below_.start[column + 1])
-      return;
-    column_records(partial_, column, p_);
-    column_records(below_, column, b_);
-    std::size_t ip = 0, ib = 0;
-    while (ip < p_.size() || ib < b_.size()) {
-      const int m = std::min(ip < p_.size() ? int(p_[ip].material) : INT32_MAX,
-                             ib < b_.size() ? int(b_[ib].material) : INT32_MAX);
-      int top = -1;
-      for (; ip < p_.size() && p_[ip].material == m; ++ip) {
-        layer_partial_[p_[ip].layer] += p_[ip].value;
-        top = std::max(top, int(p_[ip].layer));
+    const Contribution* begin = records_.items.data() + records_.start[column];
+    const Contribution* end = records_.items.data() + records_.start[column + 1];
+    if (begin == end) return;
+    collect_materials(begin, end);
+    const std::size_t layers = columns_.layers;
+    for (const Contribution* r = begin; r != end; ++r) {
+      for (const auto& [m, sign] : {std::pair{r->back, 1.0}, std::pair{r->front, -1.0}}) {
+        if (m < 0) continue;
+        const std::size_t slot = slot_of(m);
+        double* layer =
+            (r->kind == Contribution::partial ? partial_ : below_).data() + slot * layers;
+        layer[r->layer] += sign * r->value;
+        top_[slot] = std::max(top_[slot], int(r->layer));
       }
-      for (; ib < b_.size() && b_[ib].material == m; ++ib) {
-        layer_below_[b_[ib].layer] += b_[ib].value;
-        top = std::max(top, int(b_[ib].layer));
-      }
+    }
+    for (std::size_t slot = 0; slot < materials_.size(); ++slot) {
+      double* partial = partial_.data() + slot * layers;
+      double* below = below_.data() + slot * layers;
       double area_above = 0;
-      for (int k = top; k >= 0; --k) {
-        area_above += layer_below_[k];
-        const double v = layer_partial_[k] + area_above * (z_[k + 1] - z_[k]);
-        layer_partial_[k] = layer_below_[k] = 0;
-        if (v != 0) emit(column + columns_.count * k, MaterialId(m), v);
+      for (int k = top_[slot]; k >= 0; --k) {
+        area_above += below[k];
+        const double v = partial[k] + area_above * (z_[k + 1] - z_[k]);
+        partial[k] = below[k] = 0;
+        if (v != 0) emit(column + columns_.count * k, materials_[slot], v);
       }
     }
   }
 
  private:
+  void collect_materials(const Contribution* begin, const Contribution* end) {
+    materials_.clear();
+    for (const Contribution* r = begin; r != end; ++r) {
+      if (r->back >= 0) materials_.push_back(r->back);
+      if (r->front >= 0) materials_.push_back(r->front);
+    }
+    std::sort(materials_.begin(), materials_.end());
+    materials_.erase(std::unique(materials_.begin(), materials_.end()), materials_.end());
+    const std::size_t size = materials_.size() * std::size_t(columns_.layers);
+    if (partial_.size() < size) {
+      partial_.resize(size, 0.0);
+      below_.resize(size, 0.0);
+    }
+    top_.assign(materials_.size(), -1);
+  }
+
+  std::size_t slot_of(MaterialId m) const {
+    return std::size_t(std::lower_bound(materials_.begin(), materials_.end(), m) -
+                       materials_.begin());
+  }
+
   const std::vector<double>& z_;
   const Columns& columns_;
-  const ByColumn& partial_;
-  const ByColumn& below_;
-  std::vector<double> layer_partial_, layer_below_;
-  std::vector<Contribution> p_, b_;
+  const ByColumn& records_;
+  std::vector<MaterialId> materials_;
+  std::vector<int> top_;
+  std::vector<double> partial_, below_;  // per material slot, per layer; zero between columns
 };
 
 // Calls resolve(resolver, column) for every column, in parallel over fixed blocks of columns.
 template <class Resolve>
-void for_each_column(const Grid& grid, const Columns& columns, const ByColumn& partial,
-                     const ByColumn& below, Resolve&& resolve) {
+void for_each_column(const Grid& grid, const Columns& columns, const ByColumn& records,
+                     Resolve&& resolve) {
   const std::int64_t blocks = (columns.count + columns_per_block - 1) / columns_per_block;
   tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, blocks), [&](const auto& range) {
-    ColumnResolver resolver(grid, columns, partial, below);
+    ColumnResolver resolver(grid, columns, records);
     for (std::int64_t column = range.begin() * columns_per_block;
          column < std::min(columns.count, range.end() * columns_per_block); ++column)
       resolve(resolver, column);
@@ -314,27 +317,23 @@ void for_each_column(const Grid& grid, const Columns& columns, const ByColumn& p
 // Two passes over the columns, one counting and one writing the entries of every cell, so that
 // nothing but the result is allocated per cell. Columns own disjoint cells: no writes clash.
 RegionVolumes assemble(const Grid& grid, const Columns& columns,
-                       std::vector<Contributions>& chunks) {
-  const ByColumn partial = group_by_column(columns.count, chunks, &Contributions::partial);
-  const ByColumn below = group_by_column(columns.count, chunks, &Contributions::below);
+                       std::vector<std::vector<Contribution>>& chunks) {
+  const ByColumn records = group_by_column(columns.count, chunks);
   RegionVolumes out;
   auto& offsets = out.offsets_;
   offsets.assign(grid.cell_count() + 1, 0);
-  for_each_column(
-      grid, columns, partial, below, [&](ColumnResolver& resolver, std::int64_t column) {
-        resolver.resolve(column,
-                         [&](std::int64_t cell, MaterialId, double) { ++offsets[cell + 1]; });
-      });
+  for_each_column(grid, columns, records, [&](ColumnResolver& resolver, std::int64_t column) {
+    resolver.resolve(column, [&](std::int64_t cell, MaterialId, double) { ++offsets[cell + 1]; });
+  });
   // offsets[c + 1] becomes the start of cell c; writing advances it to the end of c.
   std::int64_t running = 0;
   for (std::size_t c = 1; c < offsets.size(); ++c) running += std::exchange(offsets[c], running);
   out.entries_.resize(running);
-  for_each_column(grid, columns, partial, below,
-                  [&](ColumnResolver& resolver, std::int64_t column) {
-                    resolver.resolve(column, [&](std::int64_t cell, MaterialId m, double v) {
-                      out.entries_[offsets[cell + 1]++] = {m, v};
-                    });
-                  });
+  for_each_column(grid, columns, records, [&](ColumnResolver& resolver, std::int64_t column) {
+    resolver.resolve(column, [&](std::int64_t cell, MaterialId m, double v) {
+      out.entries_[offsets[cell + 1]++] = {m, v};
+    });
+  });
   return out;
 }
 
@@ -553,7 +552,7 @@ RegionVolumes region_volumes(const Grid& grid, const Reconstruction& reconstruct
   const Columns columns = columns_of(grid);
   const std::size_t chunk_count =
       (reconstruction.faces.size() + faces_per_chunk - 1) / faces_per_chunk;
-  std::vector<Contributions> chunks(chunk_count);
+  std::vector<std::vector<Contribution>> chunks(chunk_count);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_count), [&](const auto& range) {
     for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
       chunks[chunk] =
