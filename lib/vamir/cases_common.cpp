@@ -19,6 +19,9 @@ void clean(std::vector<MaterialFraction>& cell) {
   std::erase_if(cell, [](const MaterialFraction& e) { return e.fraction == 0; });
   if (sum > 0 && sum != 1)
     for (MaterialFraction& e : cell) e.fraction /= sum;
+  std::sort(cell.begin(), cell.end(), [](const MaterialFraction& a, const MaterialFraction& b) {
+    return a.material < b.material;
+  });
 }
 
 // Fractions offers per-cell lists or a dense (cell, material) view; the dense view over the
@@ -46,21 +49,21 @@ Fractions collect_fractions(const Grid& grid, int materials, CellFractions cell_
   const CellIndex row_count = CellIndex(n[1]) * n[2];
   std::vector<std::vector<MaterialFraction>> rows(row_count);
   std::vector<std::int32_t> counts(grid.cell_count());
+  const auto fill_row = [&](CellIndex row, std::vector<MaterialFraction>& cell) {
+    const int j = int(row % n[1]), k = int(row / n[1]);
+    for (int i = 0; i < n[0]; ++i) {
+      cell.clear();
+      cell_fractions({i, j, k}, cell);
+      clean(cell);
+      counts[row * n[0] + i] = std::int32_t(cell.size());
+      rows[row].insert(rows[row].end(), cell.begin(), cell.end());
+    }
+  };
   tbb::parallel_for(tbb::blocked_range<CellIndex>(0, row_count),
                     [&](const tbb::blocked_range<CellIndex>& range) {
                       std::vector<MaterialFraction> cell;
-                      for (CellIndex row = range.begin(); row != range.end(); ++row) {
-                        const int j = int(row % n[1]), k = int(row / n[1]);
-                        for (int i = 0; i < n[0]; ++i) {
-                          cell.clear();
-                          cell_fractions({i, j, k}, cell);
-                          clean(cell);
-                          std::sort(cell.begin(), cell.end(),
-                                    [](auto& a, auto& b) { return a.material < b.material; });
-                          counts[row * n[0] + i] = std::int32_t(cell.size());
-                          rows[row].insert(rows[row].end(), cell.begin(), cell.end());
-                        }
-                      }
+                      for (CellIndex row = range.begin(); row != range.end(); ++row)
+                        fill_row(row, cell);
                     });
   std::vector<std::int64_t> offsets(grid.cell_count() + 1, 0);
   for (CellIndex c = 0; c < grid.cell_count(); ++c) offsets[c + 1] = offsets[c] + counts[c];
