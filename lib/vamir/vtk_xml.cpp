@@ -6,7 +6,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <optional>
 
@@ -143,10 +142,12 @@ class XmlReader {
   }
 
   std::vector<std::int64_t> extent_of(const XmlElement& e, std::string_view key) const {
+    // Bounds far beyond any grid size keep the point counts below free of overflow.
+    constexpr std::int64_t bound = std::int64_t(1) << 40;
     auto extent = numbers<std::int64_t>(e, key, 6);
+    const auto absurd = [&](std::int64_t v) { return v < -bound || v > bound; };
     for (int a = 0; a < 3; ++a)
-      if (extent[2 * a + 1] < extent[2 * a] || std::abs(extent[2 * a]) > (std::int64_t(1) << 40) ||
-          std::abs(extent[2 * a + 1]) > (std::int64_t(1) << 40))
+      if (extent[2 * a + 1] < extent[2 * a] || absurd(extent[2 * a]) || absurd(extent[2 * a + 1]))
         fail("<" + e.name + "> " + std::string(key) + " has an empty or absurd range along " +
              "xyz"[a]);
     return extent;
