@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   vamir::cli::add_generate_command(app);
   vamir::cli::add_info_command(app);
   vamir::cli::add_score_command(app);
+  vamir::cli::add_seed_command(app);
   vamir::cli::add_reconstruct_command(app);
   try {
     app.parse(argc, argv);

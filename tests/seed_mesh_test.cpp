@@ -513,9 +513,9 @@ TEST(RegionSurface, PinchedEdgeJoinedAtBothEnds) {
 
 // Random labels: every material's surface is a closed 2-manifold enclosing its subcells.
 TEST(RegionSurface, RandomLabelsGiveClosedManifolds) {
-  for (unsigned trial = 0; trial < 6; ++trial) {
+  for (unsigned trial = 0; trial < 24; ++trial) {
     std::mt19937 random(trial);
-    const int d = 3, n = 3, materials = 3;
+    const int d = 1 + trial % 4, n = 3, materials = 2 + trial % 3;
     std::vector<MaterialId> pure(n * n * n);
     for (auto& m : pure) m = random() % 2 ? MaterialId(random() % materials) : -1;
     std::vector<MaterialId> labels(std::size_t(n * d) * n * d * n * d);

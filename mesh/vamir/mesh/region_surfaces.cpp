@@ -199,10 +199,17 @@ double face_volume(const Boundary& b, const std::vector<Vec3>& points, const Tri
   return dot(p, cross(q, points[t[2]] - origin)) / 6.0;
 }
 
-// The corners of faces that meet through paired sides are one vertex: a class per fan of faces
-// around each original vertex. Returns the vertex id of every corner (3 per face).
-std::vector<std::uint32_t> corner_vertices(const Boundary& b, const Pairing& p,
-                                           std::vector<std::uint32_t>& original) {
+// The surface's vertices: one per fan of faces around each original vertex, then the sheet
+// midpoints.
+struct SurfaceVertices {
+  std::vector<Vec3> position;
+  std::vector<std::uint32_t> corner;                         // per face corner (3 per face)
+  std::unordered_map<std::int64_t, std::uint32_t> midpoint;  // per side on a split edge
+};
+
+// The corners of faces that meet through paired sides are one vertex: a vertex per fan.
+void split_fans(const Boundary& b, const Pairing& p, const std::vector<Vec3>& points,
+                SurfaceVertices& v) {
   const std::int64_t corners = std::int64_t(b.faces.size()) * 3;
   UnionFind fans(corners);
   for (std::int64_t s = 0; s < corners; ++s) {
@@ -212,51 +219,51 @@ std::vector<std::uint32_t> corner_vertices(const Boundary& b, const Pairing& p,
     fans.unite(s, ft + (t % 3 + 1) % 3);
     fans.unite(fs + (s % 3 + 1) % 3, t);
   }
-  std::vector<std::uint32_t> id(corners);
+  v.corner.resize(corners);
   std::vector<std::int64_t> root_id(corners, -1);
   for (std::int64_t c = 0; c < corners; ++c) {
     const std::int64_t root = fans.find(c);
     if (root_id[root] < 0) {
-      root_id[root] = std::int64_t(original.size());
-      original.push_back(b.faces[c / 3][c % 3]);
+      root_id[root] = std::int64_t(v.position.size());
+      v.position.push_back(points[b.faces[c / 3][c % 3]]);
     }
-    id[c] = std::uint32_t(root_id[root]);
+    v.corner[c] = std::uint32_t(root_id[root]);
   }
-  return id;
 }
 
-// Midpoint vertices for the non-manifold edges whose sheets still share both end vertices after
-// the fans are split: per side on such an edge, the id of its sheet's midpoint vertex.
-std::unordered_map<std::int64_t, std::uint32_t> sheet_midpoints(
-    const Pairing& p, const std::vector<std::uint32_t>& corner, const std::vector<Vec3>& points,
-    const std::vector<std::uint32_t>& original, std::vector<Vec3>& extra_points) {
-  std::unordered_map<std::int64_t, std::uint32_t> midpoint;
+// A midpoint vertex per sheet on the non-manifold edges whose sheets still share both end
+// vertices after the fans are split.
+void split_sheets(const Pairing& p, SurfaceVertices& v) {
   const auto end_corner = [](std::int64_t s) { return s / 3 * 3 + (s % 3 + 1) % 3; };
   for (const std::vector<std::int64_t>& pairs : p.junctions) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> ends;
-    for (std::int64_t s : pairs) ends.push_back({corner[s], corner[end_corner(s)]});
+    for (std::int64_t s : pairs) ends.push_back({v.corner[s], v.corner[end_corner(s)]});
     std::sort(ends.begin(), ends.end());
     if (std::adjacent_find(ends.begin(), ends.end()) == ends.end()) continue;
     for (std::int64_t s : pairs) {
-      const std::uint32_t id = std::uint32_t(original.size() + extra_points.size());
-      extra_points.push_back(
-          0.5 * (points[original[corner[s]]] + points[original[corner[end_corner(s)]]]));
-      midpoint[s] = id;
-      midpoint[p.partner[s]] = id;
+      const std::uint32_t id = std::uint32_t(v.position.size());
+      v.position.push_back(0.5 * (v.position[v.corner[s]] + v.position[v.corner[end_corner(s)]]));
+      v.midpoint[s] = id;
+      v.midpoint[p.partner[s]] = id;
     }
   }
-  return midpoint;
 }
 
-// Face f with its corner vertex ids, split at the midpoints of those of its sides that have one.
-void split_face(std::int64_t f, const std::vector<std::uint32_t>& corner,
-                const std::unordered_map<std::int64_t, std::uint32_t>& midpoint,
-                std::vector<Triangle>& out) {
-  const Triangle whole{corner[3 * f], corner[3 * f + 1], corner[3 * f + 2]};
+SurfaceVertices surface_vertices(const Boundary& b, const Pairing& p,
+                                 const std::vector<Vec3>& points) {
+  SurfaceVertices v;
+  split_fans(b, p, points, v);
+  split_sheets(p, v);
+  return v;
+}
+
+// Face f with its surface vertex ids, split at the midpoints of those of its sides that have one.
+void split_face(std::int64_t f, const SurfaceVertices& v, std::vector<Triangle>& out) {
+  const Triangle whole{v.corner[3 * f], v.corner[3 * f + 1], v.corner[3 * f + 2]};
   std::vector<Triangle> pieces{whole};
   for (int i = 0; i < 3; ++i) {
-    const auto m = midpoint.find(3 * f + i);
-    if (m == midpoint.end()) continue;
+    const auto m = v.midpoint.find(3 * f + i);
+    if (m == v.midpoint.end()) continue;
     const std::uint32_t u = whole[i], w = whole[(i + 1) % 3];
     for (Triangle& t : pieces) {
       const int j = t[0] == u ? 0 : (t[1] == u ? 1 : (t[2] == u ? 2 : -1));
@@ -360,25 +367,17 @@ SurfaceMesh region_surface(const Reconstruction& reconstruction, MaterialId mate
     throw InputError(msg.str());
   }
 
-  std::vector<std::uint32_t> original;
-  const std::vector<std::uint32_t> corner = corner_vertices(b, p, original);
-  std::vector<Vec3> extra;
-  const auto midpoint = sheet_midpoints(p, corner, reconstruction.points, original, extra);
-
+  const SurfaceVertices v = surface_vertices(b, p, reconstruction.points);
   SurfaceMesh mesh;
-  mesh.reserve(original.size() + extra.size(), 3 * b.faces.size() / 2, b.faces.size());
+  mesh.reserve(v.position.size(), 3 * b.faces.size() / 2, b.faces.size());
   std::vector<SurfaceMesh::VertexHandle> vertex;
-  vertex.reserve(original.size() + extra.size());
-  for (std::uint32_t v : original) {
-    const Vec3& x = reconstruction.points[v];
-    vertex.push_back(mesh.add_vertex({x.x, x.y, x.z}));
-  }
-  for (const Vec3& x : extra) vertex.push_back(mesh.add_vertex({x.x, x.y, x.z}));
+  vertex.reserve(v.position.size());
+  for (const Vec3& x : v.position) vertex.push_back(mesh.add_vertex({x.x, x.y, x.z}));
 
   std::vector<Triangle> pieces;
   for (std::int64_t f : breadth_first_faces(b, p)) {
     pieces.clear();
-    split_face(f, corner, midpoint, pieces);
+    split_face(f, v, pieces);
     for (const Triangle& t : pieces) {
       if (!mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]).is_valid()) {
         std::ostringstream msg;

@@ -3,10 +3,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "vamir/error.h"
@@ -16,8 +18,9 @@ namespace {
 
 constexpr int max_subdivisions = 64;
 
-// Lattice keys stay below 2^48: the node count is at most cells * (D+1)^3 <= 2^28 * 65^3, so
-// the top bits are free to carry a face's axis.
+// Lattice keys stay below 2^48 (checked; a grid within limits.h has at most 2^28 * 65^3 nodes),
+// so the top bits are free to carry a face's axis.
+constexpr double max_lattice_nodes = 281474976710656.0;  // 2^48
 constexpr int axis_shift = 62;
 constexpr std::uint64_t key_mask = (std::uint64_t(1) << axis_shift) - 1;
 
@@ -83,6 +86,15 @@ void check_seed(const Seed& seed) {
   }
   if (seed.subdivisions < 1 || seed.subdivisions > max_subdivisions) {
     msg << "subdivisions is " << seed.subdivisions << "; the rule is 1 to " << max_subdivisions;
+    throw_bad_seed(msg.str());
+  }
+  double node_count = 1;
+  for (int a = 0; a < 3; ++a)
+    node_count *=
+        double(seed.grid.nodes[a].size() - 1) * (a < seed.grid.dimension ? seed.subdivisions : 1) +
+        1;
+  if (node_count > max_lattice_nodes) {
+    msg << "its subcell lattice would have " << node_count << " nodes; the limit is 2^48";
     throw_bad_seed(msg.str());
   }
   const CellIndex cells = seed.grid.cell_count();
@@ -158,7 +170,7 @@ void emit_plane(const Lattice& l, int a, int plane, const CellCoord& c, const Ce
 
 // The faces a cell owns: along each axis its lower cell face, its interior subcell planes (mixed
 // cells only) and, on the domain's upper side, its upper cell face. A face between two uniform
-// cells of one material has no faces at all (section 4: degenerate faces are discarded).
+// cells of one material yields no faces (section 4: degenerate faces are discarded).
 void emit_cell(const Seed& seed, const Lattice& l, const CellCoord& c,
                std::vector<LatticeFace>& out) {
   const CellLabels here = cell_labels(seed, c);

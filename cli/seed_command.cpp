@@ -1,0 +1,171 @@
+// `vamir seed FILE [--D 5] [--seed S] [--potts-sweeps N] -o MESH [--surfaces PREFIX] [--json]`
+#include <cctype>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "vamir/error.h"
+#include "vamir/fraction_io.h"
+#include "vamir/mesh/region_surfaces.h"
+#include "vamir/mesh/seed_mesh.h"
+#include "vamir/reconstruction_io.h"
+#include "vamir/seed.h"
+
+namespace vamir::cli {
+namespace {
+
+struct SeedArguments {
+  std::string input;
+  SeedOptions options;
+  std::string output;
+  std::string surfaces;
+  std::string surface_format = "ply";
+  bool json = false;
+};
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+struct Timings {
+  double read = 0, seed = 0, mesh = 0, write = 0;
+};
+
+// One material's surface file: PREFIX + the material's name (characters other than letters,
+// digits, '-' and '_' replaced by '_') + the format's extension.
+std::string surface_path(const SeedArguments& args, const std::string& material) {
+  std::string name = material;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return args.surfaces + name + "." + args.surface_format;
+}
+
+// Writes every material's closed surface; returns their components, by material id.
+std::vector<RegionComponents> write_surfaces(const SeedArguments& args,
+                                             const Reconstruction& mesh) {
+  std::vector<RegionComponents> components;
+  for (MaterialId m = 0; m < MaterialId(mesh.materials.size()); ++m) {
+    components.push_back(region_components(mesh, m));
+    if (components.back().surface_components == 0) continue;
+    write_region_surface(region_surface(mesh, m), surface_path(args, mesh.materials[m]));
+  }
+  return components;
+}
+
+double share(CellIndex part, CellIndex whole) { return whole > 0 ? double(part) / whole : 0.0; }
+
+nlohmann::json seed_json(const Seed& seed, const Reconstruction& mesh,
+                         const std::vector<RegionComponents>& components, const Timings& t) {
+  const SeedStatistics& s = seed.statistics;
+  nlohmann::json j;
+  j["subdivisions"] = seed.subdivisions;
+  j["cells"] = seed.grid.cell_count();
+  j["mixed_cells"] = s.mixed_cells;
+  j["marching_cells"] = s.marching_cells;
+  j["discrete_cells"] = s.discrete_cells;
+  j["marching_share"] = share(s.marching_cells, s.mixed_cells);
+  j["potts_sweeps"] = s.potts_sweeps;
+  j["faces"] = mesh.faces.size();
+  j["vertices"] = mesh.points.size();
+  if (!components.empty()) {
+    j["materials"] = nlohmann::json::array();
+    for (std::size_t m = 0; m < components.size(); ++m)
+      j["materials"].push_back({{"name", mesh.materials[m]},
+                                {"surface_components", components[m].surface_components},
+                                {"solid_components", components[m].solid_components},
+                                {"volume", components[m].volume}});
+  }
+  j["seconds"] = {{"read", t.read}, {"seed", t.seed}, {"mesh", t.mesh}, {"write", t.write}};
+  return j;
+}
+
+void print_text(const SeedArguments& args, const Seed& seed, const Reconstruction& mesh,
+                const std::vector<RegionComponents>& components, const Timings& t) {
+  const SeedStatistics& s = seed.statistics;
+  std::cout << args.output << ": seed mesh of " << args.input << " (D = " << seed.subdivisions
+            << ")\n"
+            << std::setprecision(4) << "  mixed cells: " << s.mixed_cells << " of "
+            << seed.grid.cell_count() << "\n"
+            << "    set by rule-based marching: " << s.marching_cells << " ("
+            << 100 * share(s.marching_cells, s.mixed_cells) << "%)\n"
+            << "    set by the discretized boundary method: " << s.discrete_cells << " ("
+            << 100 * share(s.discrete_cells, s.mixed_cells) << "%), " << s.potts_sweeps
+            << " Potts sweeps\n"
+            << "  faces: " << mesh.faces.size() << ", vertices: " << mesh.points.size() << "\n";
+  for (std::size_t m = 0; m < components.size(); ++m)
+    std::cout << "  " << mesh.materials[m] << ": " << components[m].surface_components
+              << " surface components, " << components[m].solid_components << " solid, volume "
+              << std::setprecision(12) << components[m].volume << std::setprecision(4) << "\n";
+  std::cout << std::setprecision(3) << "  seconds: read " << t.read << ", seed " << t.seed
+            << ", mesh " << t.mesh << ", write " << t.write << "\n";
+}
+
+// Refuses an output name the mesh writer would refuse, before the work rather than after it.
+void check_output(const std::string& path) {
+  const MeshFormat format = mesh_format_from_path(path);
+  if (format == MeshFormat::off || format == MeshFormat::stl)
+    throw UsageError(path + ": OFF and STL hold no materials; write .vtk, .vtp, .ply or .obj");
+}
+
+void run_seed(const SeedArguments& args) {
+  check_output(args.output);
+  Stopwatch clock;
+  Timings t;
+  const Problem problem = read_fractions(args.input);
+  if (!args.surfaces.empty() && problem.grid.dimension != 3)
+    throw UsageError("--surfaces writes closed 3D surfaces, but " + args.input + " is 2D");
+  t.read = clock.lap();
+  const Seed labels = seed(problem, args.options);
+  t.seed = clock.lap();
+  Reconstruction mesh = seed_mesh(labels);
+  mesh.materials = problem.materials;
+  t.mesh = clock.lap();
+  write_reconstruction(mesh, args.output);
+  std::vector<RegionComponents> components;
+  if (!args.surfaces.empty()) components = write_surfaces(args, mesh);
+  t.write = clock.lap();
+  if (args.json)
+    std::cout << std::setw(2) << seed_json(labels, mesh, components, t) << "\n";
+  else
+    print_text(args, labels, mesh, components, t);
+}
+
+}  // namespace
+
+void add_seed_command(CLI::App& app) {
+  auto args = std::make_shared<SeedArguments>();
+  CLI::App* cmd = app.add_subcommand(
+      "seed", "Run the topology pipeline and write the blocky seed mesh between subcell labels");
+  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr)")->required();
+  cmd->add_option("-D,--D,--subdivisions", args->options.subdivisions, "Subcells per cell axis")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->options.random_seed,
+                  "Seed of the quenched Potts model's random choices")
+      ->capture_default_str();
+  cmd->add_option("--potts-sweeps", args->options.max_sweeps, "Cap on quenched Potts sweeps")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "Output mesh (.vtk, .vtp, .ply or .obj)")
+      ->required();
+  cmd->add_option("--surfaces", args->surfaces,
+                  "Also write each material's closed surface to PREFIX<material>.<format> and "
+                  "report its components");
+  cmd->add_option("--surface-format", args->surface_format, "Format of --surfaces")
+      ->check(CLI::IsMember({"ply", "obj", "stl"}))
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print the statistics as JSON");
+  cmd->callback([args] { run_seed(*args); });
+}
+
+}  // namespace vamir::cli
