@@ -1,7 +1,9 @@
 #include "vamir/clip.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <utility>
 
 #include "vamir/axis_split.h"
 

@@ -24,6 +24,7 @@ using CellVolumeVisitor = FunctionRef<void(CellIndex, double)>;
 /// 2015: a polyhedron of three-neighbour vertices, cut by planes, measured by face traversal);
 /// one that lies in a single cell costs one determinant. No heap allocation; safe to call from
 /// many threads at once.
+/// \pre finite coordinates.
 /// \throw std::logic_error only if an internal fixed-size buffer overflows, which exact convex
 /// geometry rules out (a piece has at most 16 vertices; the buffer holds 64).
 void clip_tetrahedron(const Grid& grid, const std::array<Vec3, 4>& tet, CellVolumeVisitor visit);

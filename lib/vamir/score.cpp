@@ -272,14 +272,18 @@ class ColumnResolver {
   }
 
  private:
+  // The distinct materials of the column, sorted (usually two or three: a sorted insert each).
   void collect_materials(const Contribution* begin, const Contribution* end) {
     materials_.clear();
+    const auto insert = [&](MaterialId m) {
+      const auto at = std::lower_bound(materials_.begin(), materials_.end(), m);
+      if (at == materials_.end() || *at != m) materials_.insert(at, m);
+    };
     for (const Contribution* r = begin; r != end; ++r) {
-      if (r->back >= 0) materials_.push_back(r->back);
-      if (r->front >= 0) materials_.push_back(r->front);
+      if (r != begin && r->back == r[-1].back && r->front == r[-1].front) continue;
+      if (r->back >= 0) insert(r->back);
+      if (r->front >= 0) insert(r->front);
     }
-    std::sort(materials_.begin(), materials_.end());
-    materials_.erase(std::unique(materials_.begin(), materials_.end()), materials_.end());
     const std::size_t size = materials_.size() * std::size_t(columns_.layers);
     if (partial_.size() < size) {
       partial_.resize(size, 0.0);

@@ -76,7 +76,12 @@ void BM_RegionVolumes(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(r.faces.size()));
   state.counters["triangles"] = double(r.faces.size());
 }
-BENCHMARK(BM_RegionVolumes)->Apply(sphere_sizes)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_RegionVolumes)
+    ->Apply(sphere_sizes)
+    ->Unit(benchmark::kMillisecond)
+    ->MinWarmUpTime(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // The whole score (volumes, errors, open edges) against the sphere's own exact fractions.
 void BM_Score(benchmark::State& state) {
@@ -96,7 +101,12 @@ void BM_Score(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(r.faces.size()));
   state.counters["triangles"] = double(r.faces.size());
 }
-BENCHMARK(BM_Score)->Apply(sphere_sizes)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(BM_Score)
+    ->Apply(sphere_sizes)
+    ->Unit(benchmark::kMillisecond)
+    ->MinWarmUpTime(1)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Tetrahedra of the size the active interface sweeps (edges up to `range(0)` / 4 cells), at
 // random places: most span 1 to 8 cells.
