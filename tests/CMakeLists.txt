@@ -17,6 +17,7 @@ vamir_test(picture_test vamir_picture PNG::PNG)
 vamir_test(seed_mesh_test vamir::mesh)
 vamir_test(active_interface_test vamir::mesh)
 vamir_test(strategy_test vamir::mesh)
+vamir_test(levelset_test vamir::levelset)
 vamir_test(clip_test vamir_geometry)
 vamir_test(score_test vamir_geometry)
 
