@@ -57,7 +57,12 @@ vamir_warnings(vamir_cases)
 
 # The topology pipeline and the Seed.
 add_library(vamir_topology STATIC
+  vamir/case_table.cpp
+  vamir/discrete_boundary.cpp
+  vamir/marching.cpp
   vamir/seed.cpp
+  vamir/subcell_placement.cpp
+  vamir/vertex_labels.cpp
 )
 target_link_libraries(vamir_topology PUBLIC vamir_model)
 vamir_warnings(vamir_topology)

@@ -16,9 +16,9 @@ enum class SeedStage : std::uint8_t {
 };
 
 struct SeedOptions {
-  int subdivisions = 5;              ///< D: subcells per cell axis (paper section 7: D = 5)
-  std::uint64_t random_seed = 1;     ///< seed of the quenched Potts model's random choices
-  int max_sweeps = 64;               ///< cap on Potts sweeps over the discrete cells
+  int subdivisions = 5;           ///< D: subcells per cell axis (paper section 7: D = 5)
+  std::uint64_t random_seed = 1;  ///< seed of the quenched Potts model's random choices
+  int max_sweeps = 64;            ///< cap on Potts sweeps over the discrete cells
 };
 
 struct SeedStatistics {
@@ -26,6 +26,16 @@ struct SeedStatistics {
   CellIndex marching_cells = 0;  ///< mixed cells set by rule-based marching
   CellIndex discrete_cells = 0;  ///< mixed cells set by the discretized boundary method
   int potts_sweeps = 0;          ///< sweeps the quenched Potts model ran
+  /// Why rule-based marching left cells to the discretized boundary method (they sum to
+  /// discrete_cells): an undefined vertex, residual material (M != M'), an ambiguous entry.
+  CellIndex unlabeled_vertex_cells = 0;
+  CellIndex residual_material_cells = 0;
+  CellIndex ambiguous_cells = 0;
+  /// The quenched Potts energy (discrete_boundary.h: potts_energy) after the initial placement,
+  /// after each sweep, and after dropping isolated slivers if any were; never increasing.
+  std::vector<std::int64_t> potts_energy;
+  /// Isolated one-subcell slivers relabeled (discrete_boundary.h: discretized_boundary).
+  std::int64_t dropped_slivers = 0;
 };
 
 /// Labels, stored sparsely: a pure cell holds one material; a mixed cell holds D^dim subcell
@@ -36,7 +46,7 @@ struct Seed {
   std::vector<MaterialId> cell_material;     ///< per cell: its material if pure, else -1
   std::vector<std::int64_t> subcell_offset;  ///< per cell: offset into subcell_labels, or -1
   std::vector<MaterialId> subcell_labels;
-  std::vector<SeedStage> stage;              ///< per cell
+  std::vector<SeedStage> stage;  ///< per cell
   SeedStatistics statistics;
 
   int subcells_per_cell() const {
@@ -54,7 +64,7 @@ struct Seed {
 /// Runs the topology pipeline: boundary method (3.1), rule-based marching with the discretized
 /// case tables (3.2, 4), then the discretized boundary method (3.3) for the remaining mixed cells.
 /// Deterministic for a given random seed whatever the thread count.
-/// \throw UsageError when subdivisions < 1 or > 64.
+/// \throw UsageError when subdivisions < 1 or > 64, or max_sweeps < 0.
 Seed seed(const Problem& problem, const SeedOptions& options = {});
 
 }  // namespace vamir
