@@ -167,9 +167,11 @@ class BadInput(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "sum.vtk")
             write_box_case(path, 2, ((0.1, 0.1, 0.1), (0.6, 0.6, 0.6)))
-            text = open(path).read().replace("0.36", "0.46", 1)
-            open(path, "w").write(text)
-            self.check_rejected(path, "cell", "sum")
+            lines = open(path).read().splitlines()
+            box_values = lines.index("SCALARS box double 1") + 2
+            lines[box_values + 3] = repr(float(lines[box_values + 3]) + 0.1)  # cell 3 sums to 1.1
+            open(path, "w").write("\n".join(lines) + "\n")
+            self.check_rejected(path, "cell 3", "sum")
 
 
 class Score(unittest.TestCase):
