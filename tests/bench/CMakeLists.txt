@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(metric_bench metric_bench.cpp)
 target_link_libraries(metric_bench PRIVATE vamir_geometry benchmark::benchmark)
 vamir_warnings(metric_bench)
+
+add_executable(seed_bench seed_bench.cpp)
+target_link_libraries(seed_bench PRIVATE vamir_topology vamir_cases benchmark::benchmark)
+vamir_warnings(seed_bench)
