@@ -109,16 +109,23 @@ TEST(ActiveInterface, IncrementalVolumesEqualTheMetric2D) {
   ActiveInterface interface(c.problem, seed_mesh(c.seed));
   EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-12);
   for (int i = 0; i < 6; ++i) interface.sweep(0.5, 0.75);
+  EXPECT_GT(interface.coarsen(), 0);
   interface.subdivide();
   for (int i = 0; i < 4; ++i) interface.sweep(0.5, 0.75);
   EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-9);
+  EXPECT_EQ(score(c.problem, interface.mesh()).open_edges, 0);
 }
 
 TEST(ActiveInterface, IncrementalVolumesEqualTheMetric3D) {
   const Case c = sampled_case(3, 5, 2, ball);
   ActiveInterface interface(c.problem, seed_mesh(c.seed));
-  for (int i = 0; i < 4; ++i) interface.sweep(0.5, 0.75);
+  for (int i = 0; i < 3; ++i) interface.sweep(0.5, 0.75);
+  const std::size_t before = interface.mesh().points.size();
+  EXPECT_GT(interface.coarsen(), 0);
+  EXPECT_LT(interface.mesh().points.size(), before);
+  for (int i = 0; i < 3; ++i) interface.sweep(0.5, 0.75);
   EXPECT_LT(largest_volume_difference(c.problem, interface), 1e-9);
+  EXPECT_EQ(score(c.problem, interface.mesh()).open_edges, 0);
 }
 
 TEST(ActiveInterface, ErrorFallsAndTheMeshStaysClosed2D) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <iterator>
 #include <cassert>
 #include <cmath>
 #include <string>
@@ -23,14 +25,18 @@ namespace vamir::mesh {
 namespace {
 
 // Fractions of the smallest cell width along each axis (the parallel invariant, see the header).
-constexpr double edge_extent_limit = 0.6;
-constexpr double subdivision_extent = 0.5;
+constexpr double edge_extent_limit = 0.8;
+constexpr double subdivision_extent = 0.7;
+// Coarsening makes edges of at most this many smallest cell widths (below subdivision_extent, so
+// that a collapse is never undone by a split).
+constexpr double coarsening_edge_limit = 0.6;
 constexpr double step_limit = 0.1;
-constexpr double hash_bin_size = 0.5;
+constexpr double hash_bin_size = 1.0;
 constexpr double snap_tolerance = 1e-9;
 constexpr int move_attempts = 3;
 // Moves shorter than this many mean cell widths are not made (converged or flat regions).
 constexpr double negligible_step = 1e-12;
+constexpr std::uint32_t no_vertex = ~std::uint32_t(0);
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -136,7 +142,10 @@ struct ActiveInterface::State {
   Vec3 max_step, max_edge, split_extent;
   double cell_width = 1;  // mean cell size, world units
   double min_face_size = 0;
+  double max_face_size = 0;  // tau in world units
+  double smallest_width = 1;  // the smallest cell width over all axes, world units
   int sweeps = 0;
+  std::vector<char> dead_faces;  // during coarsening: faces a collapse removed
 
   State(const Problem& p, Reconstruction seed_mesh, const ActiveInterfaceOptions& o)
       : problem(p),
@@ -154,6 +163,9 @@ struct ActiveInterface::State {
       max_edge.z = split_extent.z = 1e300;
     }
     cell_width = std::pow(grid.domain_volume() / double(grid.cell_count()), 1.0 / grid.dimension);
+    smallest_width = std::min(h_min.x, h_min.y);
+    if (grid.dimension == 3) smallest_width = std::min(smallest_width, h_min.z);
+    max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
     min_face_size = options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
     snap_to_domain(mesh, domain, snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
     subdivide_mesh();
@@ -171,7 +183,7 @@ struct ActiveInterface::State {
 
   int subdivide_mesh() {
     SubdivisionOptions s;
-    s.max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
+    s.max_face_size = max_face_size;
     s.max_edge_extent = split_extent;
     const int splits = vamir::mesh::subdivide(mesh, s);
     topology = interface_mesh(mesh, domain);
@@ -240,9 +252,11 @@ struct ActiveInterface::State {
     return n * (fraction_error(c, material) * h / double(count));
   }
 
-  bool face_stays_valid(std::uint32_t v, const Vec3& q) const {
+  // `collapsing_onto`: in an edge collapse, the vertex v merges with; its faces with v vanish.
+  bool face_stays_valid(std::uint32_t v, const Vec3& q, std::uint32_t collapsing_onto = no_vertex) const {
     const Vec3& p = mesh.points[v];
     for (const std::uint32_t f : topology.vertex_faces[v]) {
+      if (has_vertex(mesh.faces[f], collapsing_onto, grid.dimension)) continue;
       const Opposite o = opposite(mesh.faces[f], v, grid.dimension);
       const Vec3& a = mesh.points[o.a];
       if (grid.dimension == 2) {
@@ -282,49 +296,87 @@ struct ActiveInterface::State {
     return b;
   }
 
+  // 3D: whether face g provably meets the swept tetrahedron T = (a, b, p, q) at most in the
+  // vertices they share: some plane of T has every vertex of g outside it or, for a shared vertex,
+  // on it. A fast exit before the exact tests (a face that meets neither T nor its new face
+  // cannot be crossed by the move); false for a flat T.
+  bool separated(const Vec3& a, const Vec3& b, const Vec3& p, const Vec3& q, const Face& g,
+                 const SweptFace& o, std::uint32_t q_vertex) const {
+    const std::array<Vec3, 4> t{a, b, p, q};
+    constexpr int planes[4][4] = {{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}};
+    const std::array<std::uint32_t, 3> shared_ids{o.a, o.b, q_vertex};
+    for (const auto& plane : planes) {
+      const Vec3 &x = t[plane[0]], &y = t[plane[1]], &z = t[plane[2]];
+      const double inside = orient3d(x, y, z, t[plane[3]]);
+      if (inside == 0) return false;
+      bool all_outside = true;
+      for (int k = 0; k < 3 && all_outside; ++k) {
+        const double side = orient3d(x, y, z, mesh.points[g.vertex[k]]) * (inside > 0 ? 1 : -1);
+        const bool shared = g.vertex[k] == shared_ids[0] || g.vertex[k] == shared_ids[1] ||
+                            g.vertex[k] == shared_ids[2];
+        all_outside = side < 0 || (side == 0 && shared);
+      }
+      if (all_outside) return true;
+    }
+    return false;
+  }
+
   // 3D: whether moving v to q makes one of its faces cross face g or sweep over a vertex of g.
-  bool crosses_3d(std::uint32_t v, const Vec3& q, const Face& g, const Box& gbox,
-                  const Scratch& scratch) const {
+  // `q_vertex` is the vertex at q in an edge collapse (no_vertex for a move): contacts there are
+  // shared-vertex contacts, not crossings.
+  bool crosses_3d(std::uint32_t v, const Vec3& q, std::uint32_t q_vertex, const Face& g,
+                  const Box& gbox, const Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const std::array<Vec3, 3> gp{mesh.points[g.vertex[0]], mesh.points[g.vertex[1]],
                                  mesh.points[g.vertex[2]]};
-    if (overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp)) return true;
+    const bool shares_q = has_vertex(g, q_vertex, 3);
+    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp)) return true;
     for (const SweptFace& o : scratch.swept) {
       if (!overlap(o.box, gbox)) continue;
       const Vec3 &a = mesh.points[o.a], &b = mesh.points[o.b];
+      if (separated(a, b, p, q, g, o, q_vertex)) continue;
       const bool shares_a = has_vertex(g, o.a, 3), shares_b = has_vertex(g, o.b, 3);
       const std::array<Vec3, 3> t{a, b, q};
-      if (!shares_a && !shares_b) {
+      const int shared = int(shares_a) + int(shares_b) + int(shares_q);
+      if (shared == 0) {
         if (segment_meets_triangle(a, q, gp) || segment_meets_triangle(b, q, gp)) return true;
         for (int k = 0; k < 3; ++k)
           if (segment_meets_triangle(gp[k], gp[(k + 1) % 3], t)) return true;
-      } else if (shares_a != shares_b) {
-        const std::uint32_t shared = shares_a ? o.a : o.b;
-        if (segment_meets_triangle(shares_a ? b : a, q, gp)) return true;
+      } else if (shared == 1) {
+        // The edge of t opposite the shared vertex (if it is new) against g, and the edge of g
+        // opposite it against t.
+        const std::uint32_t common = shares_a ? o.a : (shares_b ? o.b : q_vertex);
+        if ((shares_a && segment_meets_triangle(b, q, gp)) ||
+            (shares_b && segment_meets_triangle(a, q, gp)))
+          return true;
         for (int k = 0; k < 3; ++k)
-          if (g.vertex[k] != shared && g.vertex[(k + 1) % 3] != shared &&
+          if (g.vertex[k] != common && g.vertex[(k + 1) % 3] != common &&
               segment_meets_triangle(gp[k], gp[(k + 1) % 3], t))
             return true;
       }
       for (int k = 0; k < 3; ++k)
-        if (g.vertex[k] != o.a && g.vertex[k] != o.b && point_in_tetrahedron(gp[k], a, b, p, q))
+        if (g.vertex[k] != o.a && g.vertex[k] != o.b && g.vertex[k] != q_vertex &&
+            point_in_tetrahedron(gp[k], a, b, p, q))
           return true;
     }
     return false;
   }
 
   // 2D: the same for segments.
-  bool crosses_2d(std::uint32_t v, const Vec3& q, const Face& g, const Box& gbox,
-                  const Scratch& scratch) const {
+  bool crosses_2d(std::uint32_t v, const Vec3& q, std::uint32_t q_vertex, const Face& g,
+                  const Box& gbox, const Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const Vec3 &g0 = mesh.points[g.vertex[0]], &g1 = mesh.points[g.vertex[1]];
-    if (overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1)) return true;
+    const bool shares_q = has_vertex(g, q_vertex, 2);
+    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1)) return true;
     for (const SweptFace& o : scratch.swept) {
       if (!overlap(o.box, gbox)) continue;
       const Vec3& a = mesh.points[o.a];
-      if (!has_vertex(g, o.a, 2) && segments_meet_2d(a, q, g0, g1)) return true;
+      if (!shares_q && !has_vertex(g, o.a, 2) && segments_meet_2d(a, q, g0, g1)) return true;
       for (int k = 0; k < 2; ++k)
-        if (g.vertex[k] != o.a && point_in_triangle_2d(mesh.points[g.vertex[k]], a, p, q)) return true;
+        if (g.vertex[k] != o.a && g.vertex[k] != q_vertex &&
+            point_in_triangle_2d(mesh.points[g.vertex[k]], a, p, q))
+          return true;
     }
     return false;
   }
@@ -342,7 +394,8 @@ struct ActiveInterface::State {
     return false;
   }
 
-  bool crosses_nearby_faces(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
+  bool crosses_nearby_faces(std::uint32_t v, const Vec3& q, Scratch& scratch,
+                            std::uint32_t q_vertex = no_vertex) const {
     const Vec3& p = mesh.points[v];
     scratch.swept.clear();
     Box box = bounds_of({p, q});
@@ -357,11 +410,11 @@ struct ActiveInterface::State {
     hash.query(box, scratch.candidates);
     for (const std::uint32_t g : scratch.candidates) {
       const Face& face = mesh.faces[g];
-      if (has_vertex(face, v, grid.dimension)) continue;
+      if (has_vertex(face, v, grid.dimension) || (!dead_faces.empty() && dead_faces[g])) continue;
       const Box gbox = face_box(face);
       if (!overlap(gbox, box)) continue;
-      if (grid.dimension == 3 ? crosses_3d(v, q, face, gbox, scratch)
-                              : crosses_2d(v, q, face, gbox, scratch))
+      if (grid.dimension == 3 ? crosses_3d(v, q, q_vertex, face, gbox, scratch)
+                              : crosses_2d(v, q, q_vertex, face, gbox, scratch))
         return true;
     }
     return ring_swept_over(v, q, scratch);
@@ -501,6 +554,133 @@ struct ActiveInterface::State {
     return {attempted.load(), accepted.load()};
   }
 
+  // Edge collapse (the opposite of subdivision): v merges into its neighbour u, which is the move
+  // v -> u with its volume swept exactly, after which the two faces on edge (u, v) are empty and
+  // removed. Only vertices inside a two-material sheet or a flat boundary patch are merged, over
+  // regular edges that satisfy the link condition, so junctions, domain edges and the topology
+  // are kept.
+  bool collapsible(std::uint32_t v) const {
+    const std::uint8_t free_mask = grid.dimension == 2 ? 4 : 0;
+    if (topology.role[v] == VertexRole::interface) return topology.held_axes[v] == free_mask;
+    if (topology.role[v] != VertexRole::boundary_patch) return false;
+    return std::popcount(unsigned(topology.held_axes[v] & ~free_mask)) == 1;
+  }
+
+  bool link_condition(std::uint32_t v, std::uint32_t u) const {
+    std::vector<std::uint32_t> opposite_vertices;
+    int shared = 0;
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      const Face& face = mesh.faces[f];
+      if (!has_vertex(face, u, grid.dimension)) continue;
+      ++shared;
+      if (grid.dimension == 3)
+        for (int k = 0; k < 3; ++k)
+          if (face.vertex[k] != u && face.vertex[k] != v) opposite_vertices.push_back(face.vertex[k]);
+    }
+    if (shared != (grid.dimension == 3 ? 2 : 1)) return false;
+    std::sort(opposite_vertices.begin(), opposite_vertices.end());
+    const auto nv = topology.neighbours[v], nu = topology.neighbours[u];
+    std::vector<std::uint32_t> common;
+    std::set_intersection(nv.begin(), nv.end(), nu.begin(), nu.end(), std::back_inserter(common));
+    return common == opposite_vertices;
+  }
+
+  bool collapse_allowed(std::uint32_t v, std::uint32_t u, Scratch& scratch) const {
+    const Vec3 &p = mesh.points[v], &q = mesh.points[u];
+    for (int a = 0; a < grid.dimension; ++a)
+      if ((topology.held_axes[v] & (1u << a)) && q[a] != p[a]) return false;
+    if (!link_condition(v, u)) return false;
+    const double longest = coarsening_edge_limit * smallest_width;
+    for (const std::uint32_t w : topology.neighbours[v]) {
+      if (w == u) continue;
+      const Vec3 e = q - mesh.points[w];
+      if (dot(e, e) > longest * longest) return false;
+    }
+    if (grid.dimension == 3)
+      for (const std::uint32_t f : topology.vertex_faces[v]) {
+        if (has_vertex(mesh.faces[f], u, 3)) continue;
+        const Opposite o = opposite(mesh.faces[f], v, 3);
+        const Vec3 &a = mesh.points[o.a], &b = mesh.points[o.b];
+        if (0.5 * norm(cross(b - a, q - a)) > max_face_size) return false;
+      }
+    else
+      for (const std::uint32_t w : topology.neighbours[v])
+        if (w != u && norm(q - mesh.points[w]) > max_face_size) return false;
+    if (!edges_stay_short(v, q) || !face_stays_valid(v, q, u)) return false;
+    if (topology.role[v] == VertexRole::boundary_patch) return true;
+    return !crosses_nearby_faces(v, q, scratch, u);
+  }
+
+  void collapse(std::uint32_t v, std::uint32_t u) {
+    const CellCoord c = cell_holding(mesh.points[v]);
+    apply(v, mesh.points[u], {c[0] / 2, c[1] / 2, c[2] / 2});
+    for (const std::uint32_t f : topology.vertex_faces[v]) {
+      Face& face = mesh.faces[f];
+      if (has_vertex(face, u, grid.dimension)) {
+        dead_faces[f] = 1;
+        continue;
+      }
+      for (auto& k : face.vertex)
+        if (k == v) k = u;
+    }
+  }
+
+  // Drops removed faces and unused points, keeping the order of the rest.
+  void compact() {
+    std::vector<Face> faces;
+    faces.reserve(mesh.faces.size());
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+      if (!dead_faces[f]) faces.push_back(mesh.faces[f]);
+    std::vector<std::uint32_t> index(mesh.points.size(), no_vertex);
+    for (const Face& f : faces)
+      for (const std::uint32_t k : f.vertex) index[k] = 0;
+    std::vector<Vec3> points;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      if (index[v] == 0) index[v] = std::uint32_t(points.size()), points.push_back(mesh.points[v]);
+    for (Face& f : faces)
+      for (auto& k : f.vertex) k = index[k];
+    mesh.points = std::move(points);
+    mesh.faces = std::move(faces);
+    dead_faces.clear();
+  }
+
+  // One pass of edge collapses: every collapsible vertex merges into its nearest neighbour closer
+  // than options.coarsening mean cell widths, where allowed; a merge locks the vertices around it
+  // for the rest of the pass, so the connectivity it reads is current. Returns the merges made.
+  int coarsen() {
+    const double shorter_than = options.coarsening * cell_width;
+    if (shorter_than <= 0) return 0;
+    const Vec3 margin = grid.dimension == 3 ? Vec3{shorter_than, shorter_than, shorter_than}
+                                            : Vec3{shorter_than, shorter_than, 0};
+    hash.build(mesh, margin, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
+    dead_faces.assign(mesh.faces.size(), 0);
+    std::vector<char> locked(mesh.points.size(), 0);
+    Scratch scratch;
+    std::vector<std::pair<double, std::uint32_t>> nearest;
+    int merges = 0;
+    for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
+      if (locked[v] || !collapsible(v)) continue;
+      nearest.clear();
+      for (const std::uint32_t u : topology.neighbours[v]) {
+        const Vec3 e = mesh.points[u] - mesh.points[v];
+        if (!locked[u] && dot(e, e) < shorter_than * shorter_than) nearest.emplace_back(dot(e, e), u);
+      }
+      std::sort(nearest.begin(), nearest.end());
+      for (const auto& [length, u] : nearest) {
+        if (!collapse_allowed(v, u, scratch)) continue;
+        for (const std::uint32_t w : topology.neighbours[v]) locked[w] = 1;
+        for (const std::uint32_t w : topology.neighbours[u]) locked[w] = 1;
+        locked[v] = locked[u] = 1;
+        collapse(v, u);
+        ++merges;
+        break;
+      }
+    }
+    compact();
+    topology = interface_mesh(mesh, domain);
+    return merges;
+  }
+
   RegionVolumes region_volume_table() const {
     RegionVolumes result;
     for (const auto& cell : volumes) {
@@ -533,6 +713,7 @@ void check_options(const Problem& problem, const Reconstruction& mesh, const Act
   require(o.max_anneals >= 0, "max_anneals must be >= 0");
   require(o.subdivision_interval >= 1, "subdivision_interval must be >= 1");
   require(o.min_face_size >= 0 && o.min_quality >= 0, "min_face_size and min_quality must be >= 0");
+  require(o.coarsening >= 0 && o.coarsen_after >= 0, "coarsening and coarsen_after must be >= 0");
 }
 
 }  // namespace
@@ -547,10 +728,24 @@ ActiveInterface::~ActiveInterface() = default;
 
 SweepStatistics ActiveInterface::sweep(double alpha, double beta) { return state_->sweep(alpha, beta); }
 int ActiveInterface::subdivide() { return state_->subdivide_mesh(); }
+int ActiveInterface::coarsen() { return state_->coarsen(); }
 double ActiveInterface::error() const { return state_->error(); }
 const Reconstruction& ActiveInterface::mesh() const { return state_->mesh; }
 RegionVolumes ActiveInterface::volumes() const { return state_->region_volume_table(); }
 int ActiveInterface::sweeps() const { return state_->sweeps; }
+
+namespace {
+
+// Coarsening passes until one merges fewer than 1% of the vertices.
+void coarsen_fully(ActiveInterface& interface) {
+  constexpr int max_passes = 8;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    const std::size_t before = interface.mesh().points.size();
+    if (interface.coarsen() * 100 < int(before)) break;
+  }
+}
+
+}  // namespace
 
 ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
                                               const ActiveInterfaceOptions& options,
@@ -578,7 +773,12 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
       best = std::min(best, e);
       stalled = 0;
     }
-    if (interface.sweeps() % options.subdivision_interval == 0) interface.subdivide();
+    const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
+    if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
+    if (interface.sweeps() % options.subdivision_interval == 0) {
+      if (coarsening && interface.sweeps() > options.coarsen_after) interface.coarsen();
+      interface.subdivide();
+    }
   }
   result.sweeps = interface.sweeps();
   result.final_alpha = alpha;

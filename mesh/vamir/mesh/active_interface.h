@@ -79,7 +79,14 @@ struct ActiveInterfaceOptions {
   double anneal_factor = 0.6;
   double alpha_anneal_factor = 0.25;
   int max_anneals = 8;          ///< stop (converged) after this many reductions
-  int subdivision_interval = 10;  ///< sweeps between subdivision passes
+  int subdivision_interval = 10;  ///< sweeps between subdivision (and coarsening) passes
+  /// Coarsening, the opposite of subdivision (the seed mesh is at subcell resolution, far finer
+  /// than the interface needs; the paper only subdivides): after coarsen_after sweeps, and then
+  /// with every subdivision pass, edges shorter than this many mean cell widths are collapsed
+  /// where that keeps the topology, junctions and faces valid. 0: never. Applied in 3D only:
+  /// 2D meshes are small, and keeping them fine keeps thin features and sharp corners.
+  double coarsening = 0.4;
+  int coarsen_after = 5;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
 };
@@ -107,6 +114,9 @@ class ActiveInterface {
   SweepStatistics sweep(double alpha, double beta);
   /// A subdivision pass (tau and the invariant); returns the number of edges split.
   int subdivide();
+  /// A coarsening pass (edge collapses, see ActiveInterfaceOptions::coarsening); returns the
+  /// number of collapses. Volumes stay exact: a collapse is a move swept like any other.
+  int coarsen();
   /// The paper's E from the incremental volumes: mean over mixed cells of max_i |eps(c, i)|.
   double error() const;
   const Reconstruction& mesh() const;

@@ -66,6 +66,8 @@ ParameterList ExplicitStrategy::parameters() const {
           {"alpha_anneal_factor", o.alpha_anneal_factor},
           {"max_anneals", o.max_anneals},
           {"subdivision_interval", o.subdivision_interval},
+          {"coarsening", o.coarsening},
+          {"coarsen_after", o.coarsen_after},
           {"min_face_size", o.min_face_size},
           {"min_quality", o.min_quality}};
 }

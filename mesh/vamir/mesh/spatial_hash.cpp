@@ -44,15 +44,19 @@ void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
   std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
   entries.reserve(faces.size() * 4);
   first_bin_.assign(mesh.faces.size(), {});
+  boxes_.assign(mesh.faces.size(), {});
   for (const std::uint32_t f : faces) {
     Vec3 lo = mesh.points[mesh.faces[f].vertex[0]], hi = lo;
     for (int k = 1; k < n; ++k) {
       const Vec3& p = mesh.points[mesh.faces[f].vertex[k]];
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     }
-    const int i0 = bin_of(0, lo.x - margin.x), i1 = bin_of(0, hi.x + margin.x);
-    const int j0 = bin_of(1, lo.y - margin.y), j1 = bin_of(1, hi.y + margin.y);
-    const int k0 = bin_of(2, lo.z - margin.z), k1 = bin_of(2, hi.z + margin.z);
+    lo -= margin;
+    hi += margin;
+    boxes_[f] = {lo, hi};
+    const int i0 = bin_of(0, lo.x), i1 = bin_of(0, hi.x);
+    const int j0 = bin_of(1, lo.y), j1 = bin_of(1, hi.y);
+    const int k0 = bin_of(2, lo.z), k1 = bin_of(2, hi.z);
     first_bin_[f] = {i0, j0, k0};
     for (int k = k0; k <= k1; ++k)
       for (int j = j0; j <= j1; ++j)
@@ -106,7 +110,10 @@ void FaceHash::query(const Box& box, std::vector<std::uint32_t>& out) const {
         // A face is reported from the first bin of the query that it occupies, so only once.
         for (std::uint32_t n = 0; n < count; ++n) {
           const auto& first = first_bin_[faces[n]];
-          if (std::max(first[0], i0) == i && std::max(first[1], j0) == j && std::max(first[2], k0) == k)
+          const Box& b = boxes_[faces[n]];
+          if (std::max(first[0], i0) == i && std::max(first[1], j0) == j &&
+              std::max(first[2], k0) == k && b.lo.x <= box.hi.x && box.lo.x <= b.hi.x &&
+              b.lo.y <= box.hi.y && box.lo.y <= b.hi.y && b.lo.z <= box.hi.z && box.lo.z <= b.hi.z)
             out.push_back(faces[n]);
         }
       }

@@ -27,7 +27,7 @@ class FaceHash {
     build_from(mesh, margin, selected);
   }
 
-  /// Puts into `out` (cleared first) every stored face whose grown box may overlap `query`, each
+  /// Puts into `out` (cleared first) every stored face whose grown box overlaps `query`, each
   /// once, in a deterministic order.
   void query(const Box& query, std::vector<std::uint32_t>& out) const;
 
@@ -46,6 +46,7 @@ class FaceHash {
   std::vector<Slot> table_;  // open addressing, power-of-two size
   std::vector<std::uint32_t> faces_;
   std::vector<std::array<int, 3>> first_bin_;  // per face: the lowest bin it occupies
+  std::vector<Box> boxes_;                     // per face: its grown box
 };
 
 }  // namespace vamir::mesh
