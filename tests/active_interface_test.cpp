@@ -8,10 +8,12 @@
 #include <cmath>
 #include <functional>
 
+#include "vamir/cases.h"
 #include "vamir/mesh/interface_mesh.h"
 #include "vamir/mesh/seed_mesh.h"
 #include "vamir/mesh/subdivision.h"
 #include "vamir/score.h"
+#include "vamir/seed.h"
 
 namespace vamir::mesh {
 namespace {
@@ -207,6 +209,51 @@ TEST(ActiveInterface, SameResultForOneAndTwoThreads) {
   bool differs = other.points.size() != one.points.size();
   for (std::size_t i = 0; !differs && i < one.points.size(); ++i) differs = !(one.points[i] == other.points[i]);
   EXPECT_TRUE(differs);
+}
+
+// Connected components of the interface faces (those with a material on both sides).
+int interface_components(const Reconstruction& r) {
+  std::vector<std::uint32_t> parent(r.points.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  const auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> used(r.points.size(), 0);
+  for (const Face& f : r.faces) {
+    if (f.front < 0 || f.back < 0) continue;
+    const int n = r.dimension == 3 ? 3 : 2;
+    for (int k = 0; k < n; ++k) used[f.vertex[k]] = 1;
+    for (int k = 1; k < n; ++k) parent[find(f.vertex[k])] = find(f.vertex[0]);
+  }
+  int components = 0;
+  for (std::uint32_t i = 0; i < parent.size(); ++i) components += used[i] && find(i) == i;
+  return components;
+}
+
+// The paper's 2D results (section 6): the letter A in a 20^2 grid to 0.3924% with its hole and
+// thin serifs, the four-material junction to 0.0043%.
+TEST(ActiveInterfaceCases, LetterAKeepsItsHoleAndReachesThePapersError) {
+  const Problem problem = generate_case("letter-a", {.resolution = 20});
+  const Reconstruction start = seed_mesh(seed(problem));
+  const ActiveInterfaceResult r = evolve_active_interface(problem, start);
+  const Score s = score(problem, r.mesh);
+  EXPECT_LT(s.e_mixed, 0.003924);
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_EQ(interface_components(start), 2);  // the outline and the counter
+  EXPECT_EQ(interface_components(r.mesh), 2);
+  EXPECT_LT(mean_normal_angle(r.mesh), 0.5 * mean_normal_angle(start));
+}
+
+TEST(ActiveInterfaceCases, JunctionReachesThePapersError) {
+  const Problem problem = generate_case("junction", {.resolution = 20});
+  const Reconstruction start = seed_mesh(seed(problem));
+  const ActiveInterfaceResult r = evolve_active_interface(problem, start);
+  const Score s = score(problem, r.mesh);
+  EXPECT_LT(s.e_mixed, 0.0001);
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(s.partition_defect, 1e-9);
+  EXPECT_LT(mean_normal_angle(r.mesh), 0.5 * mean_normal_angle(start));
 }
 
 TEST(Subdivision, SplitsLongEdgesAndKeepsVolumes) {

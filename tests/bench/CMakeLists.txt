@@ -8,3 +8,7 @@ vamir_warnings(metric_bench)
 add_executable(seed_bench seed_bench.cpp)
 target_link_libraries(seed_bench PRIVATE vamir_topology vamir_cases benchmark::benchmark)
 vamir_warnings(seed_bench)
+
+add_executable(explicit_bench explicit_bench.cpp)
+target_link_libraries(explicit_bench PRIVATE vamir::mesh benchmark::benchmark)
+vamir_warnings(explicit_bench)

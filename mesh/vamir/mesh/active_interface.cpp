@@ -37,6 +37,9 @@ constexpr int move_attempts = 3;
 // Moves shorter than this many mean cell widths are not made (converged or flat regions).
 constexpr double negligible_step = 1e-12;
 constexpr std::uint32_t no_vertex = ~std::uint32_t(0);
+// Sheet faces on either side of an edge may not turn their normals further apart than this
+// (cosine of 150 degrees), unless the move makes the edge less sharp.
+constexpr double fold_cosine = -0.866;
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -407,17 +410,71 @@ struct ActiveInterface::State {
       grow(box, s.box.hi);
       scratch.swept.push_back(s);
     }
+    // Inside a two-material sheet (3D) folds against the faces around the 1-ring are caught by
+    // the dihedral test, so only faces that do not touch the 1-ring are tested for crossings.
+    const bool sheet = grid.dimension == 3 && topology.role[v] == VertexRole::interface;
+    if (sheet && folds(v, q, q_vertex)) return true;
+    const auto ring = topology.neighbours[v];
+    const auto touches_ring = [&](const Face& g) {
+      for (int k = 0; k < 3; ++k)
+        if (std::binary_search(ring.begin(), ring.end(), g.vertex[k])) return true;
+      return false;
+    };
     hash.query(box, scratch.candidates);
     for (const std::uint32_t g : scratch.candidates) {
       const Face& face = mesh.faces[g];
       if (has_vertex(face, v, grid.dimension) || (!dead_faces.empty() && dead_faces[g])) continue;
       const Box gbox = face_box(face);
-      if (!overlap(gbox, box)) continue;
+      if (!overlap(gbox, box) || (sheet && touches_ring(face))) continue;
       if (grid.dimension == 3 ? crosses_3d(v, q, q_vertex, face, gbox, scratch)
                               : crosses_2d(v, q, q_vertex, face, gbox, scratch))
         return true;
     }
-    return ring_swept_over(v, q, scratch);
+    return !sheet && ring_swept_over(v, q, scratch);
+  }
+
+  // The normal of face f with v at position pv, oriented towards the lower of its two materials,
+  // so that the faces of one sheet are oriented alike.
+  Vec3 oriented_normal(std::uint32_t f, std::uint32_t v, const Vec3& pv) const {
+    const Face& face = mesh.faces[f];
+    const auto at = [&](int k) -> const Vec3& { return face.vertex[k] == v ? pv : mesh.points[face.vertex[k]]; };
+    const Vec3 n = cross(at(1) - at(0), at(2) - at(0));
+    return face.front < face.back ? n : -n;
+  }
+
+  static double cosine(const Vec3& x, const Vec3& y) {
+    const double l = norm(x) * norm(y);
+    return l > 0 ? dot(x, y) / l : 1;
+  }
+
+  // 3D sheet vertex: whether moving v to q folds an edge of its fan (the faces on either side of
+  // a fan edge, or of an outer edge of the fan, would turn their oriented normals more than
+  // max_dihedral apart, and more than before). Faces through `skip` (a collapse) are ignored.
+  bool folds(std::uint32_t v, const Vec3& q, std::uint32_t skip) const {
+    const Vec3& p = mesh.points[v];
+    const auto fan = topology.vertex_faces[v];
+    const auto bent = [&](double before, double after) { return after < fold_cosine && after < before; };
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+      const std::uint32_t f = fan[i];
+      if (has_vertex(mesh.faces[f], skip, 3)) continue;
+      const Vec3 old_f = oriented_normal(f, v, p), new_f = oriented_normal(f, v, q);
+      const Opposite o = opposite(mesh.faces[f], v, 3);
+      for (std::size_t j = i + 1; j < fan.size(); ++j) {
+        const std::uint32_t g = fan[j];
+        if (has_vertex(mesh.faces[g], skip, 3)) continue;
+        if (!has_vertex(mesh.faces[g], o.a, 3) && !has_vertex(mesh.faces[g], o.b, 3)) continue;
+        if (bent(cosine(old_f, oriented_normal(g, v, p)), cosine(new_f, oriented_normal(g, v, q))))
+          return true;
+      }
+      // The face across the outer edge (a, b).
+      const auto fa = topology.vertex_faces[o.a], fb = topology.vertex_faces[o.b];
+      for (const std::uint32_t g : fa) {
+        if (g == f || !std::binary_search(fb.begin(), fb.end(), g)) continue;
+        const Vec3 n = oriented_normal(g, v, p);
+        if (bent(cosine(old_f, n), cosine(new_f, n))) return true;
+      }
+    }
+    return false;
   }
 
   bool acceptable(std::uint32_t v, const Vec3& q, Scratch& scratch) const {
@@ -755,7 +812,9 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
   double alpha = options.alpha, beta = options.beta;
   double best = interface.error();
   int stalled = 0, anneals = 0;
+  const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
   while (interface.sweeps() < options.max_sweeps && best > options.tolerance) {
+    if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
     const SweepStatistics s = interface.sweep(alpha, beta);
     result.attempted += s.attempted;
     result.accepted += s.accepted;
@@ -773,8 +832,6 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
       best = std::min(best, e);
       stalled = 0;
     }
-    const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
-    if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
     if (interface.sweeps() % options.subdivision_interval == 0) {
       if (coarsening && interface.sweeps() > options.coarsen_after) interface.coarsen();
       interface.subdivide();

@@ -75,7 +75,7 @@ struct ActiveInterfaceOptions {
   /// curved interfaces and a fixed beta / alpha leaves a residual error proportional to alpha /
   /// beta times the curvature, whereas the interface is already smooth when the error stalls.
   int stall_sweeps = 8;
-  double stall_improvement = 0.02;
+  double stall_improvement = 0.05;
   double anneal_factor = 0.6;
   double alpha_anneal_factor = 0.25;
   int max_anneals = 8;          ///< stop (converged) after this many reductions
