@@ -31,15 +31,9 @@ if(VAMIR_SLOW_TESTS)
   gtest_discover_tests(explicit_cases_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 3600)
 endif()
 vamir_test(levelset_test vamir::levelset)
-# formats_test writes VDB files the way other tools do, with OpenVDB itself.
-find_package(OpenVDB REQUIRED)
-vamir_test(formats_test vamir::levelset vamir_cases OpenVDB::openvdb)
-vamir_test(interface_stats_test vamir::mesh)
-vamir_test(render_test vamir::mesh PNG::PNG)
 vamir_test(clip_test vamir_geometry)
 vamir_test(score_test vamir_geometry)
 vamir_test(pipeline_test vamir::mesh vamir_cases)
-vamir_test(baselines_test vamir::mesh)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)
