@@ -4,6 +4,7 @@
 #include <openvdb/math/Stencils.h>
 #include <openvdb/tools/ChangeBackground.h>
 #include <openvdb/tools/LevelSetTracker.h>
+#include <openvdb/tools/Morphology.h>
 #include <openvdb/tree/LeafManager.h>
 #include <tbb/parallel_for.h>
 
@@ -51,6 +52,31 @@ void check_seed(const Problem& problem, const Seed& seed) {
   }
   for (MaterialId l : seed.subcell_labels)
     if (l < 0 || l >= n) fail("a subcell names material " + std::to_string(l));
+}
+
+using MaskTree = FloatTree::ValueConverter<openvdb::ValueMask>::Type;
+
+// The active voxels of `phi` that have no face neighbour of the other sign.
+MaskTree away_from_interface(const openvdb::FloatGrid& phi) {
+  MaskTree mask(phi.tree(), false, openvdb::TopologyCopy());
+  openvdb::tree::LeafManager<MaskTree> leaves(mask);
+  tbb::parallel_for(leaves.leafRange(), [&](const auto& range) {
+    auto acc = phi.getConstUnsafeAccessor();
+    for (auto leaf = range.begin(); leaf; ++leaf)
+      for (auto it = leaf->beginValueOn(); it; ++it) {
+        const openvdb::Coord c = it.getCoord();
+        const bool inside = acc.getValue(c) < 0;
+        bool next_to_interface = false;
+        for (int a = 0; a < 3; ++a)
+          for (int d = -1; d <= 1; d += 2) {
+            openvdb::Coord n = c;
+            n[a] += d;
+            next_to_interface = next_to_interface || (acc.getValue(n) < 0) != inside;
+          }
+        if (next_to_interface) leaf->setValueOff(it.pos());
+      }
+  });
+  return mask;
 }
 
 // Per cell of the volume table: eps(c, m) = measured - given fraction for every material that is
@@ -183,15 +209,22 @@ struct LevelSetEvolution::State {
     leaves.swapLeafBuffer(1);
   }
 
-  // Step 2: OpenVDB's tracker rebuilds the narrow band around the moved interface.
+  // Step 2: OpenVDB's tools rebuild the narrow band around the moved interface, as
+  // LevelSetTracker::track does (dilate by a voxel, Eikonal iterations, trim to the half-width)
+  // except that the voxels next to the interface keep their values: renormalizing them too moves
+  // the interface a little every step (rounding corners and junctions), a drift that the volume
+  // term has to undo and that wins once the weights are annealed.
   void renormalize(MaterialId m) {
     openvdb::FloatGrid& phi = *fields.phi[m];
     if (phi.tree().leafCount() == 0) return;
+    openvdb::tools::dilateActiveValues(phi.tree(), 1, openvdb::tools::NN_FACE, openvdb::tools::IGNORE_TILES);
+    const MaskTree away = away_from_interface(phi);
     openvdb::tools::LevelSetTracker<openvdb::FloatGrid> tracker(phi);
     tracker.setSpatialScheme(openvdb::math::HJWENO5_BIAS);
     tracker.setTemporalScheme(openvdb::math::TVD_RK1);
     tracker.setNormCount(options.normalize_iterations);
-    tracker.track();
+    tracker.normalize(&away);
+    tracker.prune();
     detail::mirror_ghosts(phi, fields.lattice);
   }
 

@@ -9,8 +9,10 @@
 //     K the sum of principal curvatures of phi_m there (OpenVDB's CurvatureStencil, times
 //     |grad phi|), eps from the volumes measured after the previous step; each voxel reads only
 //     the previous state, so the update is the same for any thread count;
-//  2. renormalization: OpenVDB's LevelSetTracker::track (band dilated one voxel, Eikonal
-//     iterations, trimmed back to the half-width), then the ghost layers re-mirrored;
+//  2. renormalization with OpenVDB's tools, as LevelSetTracker::track (band dilated one voxel,
+//     Eikonal iterations, trimmed back to the half-width) but holding the voxels next to the
+//     interface, so that renormalizing does not move the interface; then the ghost layers are
+//     re-mirrored;
 //  3. coupling: the projection of Losasso et al. 2006 over the united band topology (fields.h),
 //     which also labels every voxel with its argmin material;
 //  4. measure: the exact per-cell volumes of the labelled partition's explicit geometry

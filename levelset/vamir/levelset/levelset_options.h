@@ -30,7 +30,7 @@ struct LevelSetOptions {
   /// Largest front displacement per step, voxels: below one voxel, since the tracker grows each
   /// band by one voxel per step (CFL).
   double max_step = 0.5;
-  int normalize_iterations = 3;  ///< Eikonal iterations of OpenVDB's LevelSetTracker per step
+  int normalize_iterations = 1;  ///< Eikonal iterations (OpenVDB's LevelSetTracker) per step
   /// Annealing, as the explicit strategy (section 5: alpha and beta "decreased at a rate relative
   /// to the change in error"): when the best E has not fallen by stall_improvement (relative) for
   /// stall_steps steps, alpha and beta are both multiplied by anneal_factor.

@@ -54,11 +54,12 @@ class CellBlock {
   const VoxelCoord& size() const { return size_; }
   int dimension() const { return dim_; }
 
+  /// True when the cell's voxels and the domain voxels next to them all carry one label: the
+  /// cell is then that material's, whole, and no face of the partition meets it.
+  bool uniform() const { return uniform_; }
+
   /// The label of voxel v (within one voxel of the cell), -1 outside the domain.
-  MaterialId label(const VoxelCoord& v) const {
-    if (!lattice_.contains(v)) return -1;
-    return labels_[label_slot(v)];
-  }
+  MaterialId label(const VoxelCoord& v) const { return labels_[label_slot(v)]; }
 
   /// True when the domain voxels around node g (on the cell's lattice) carry several labels.
   bool moved(const VoxelCoord& g) {
@@ -106,9 +107,11 @@ class CellBlock {
       for (int y = 0; y < label_extent_[1]; ++y)
         for (int x = 0; x < label_extent_[0]; ++x) {
           const VoxelCoord v{lo_[0] + x - margin_[0], lo_[1] + y - margin_[1], lo_[2] + z - margin_[2]};
-          if (lattice_.contains(v))
-            labels_[std::size_t(x) + std::size_t(label_extent_[0]) * (y + std::size_t(label_extent_[1]) * z)] =
-                acc.getValue(coord(v));
+          if (!lattice_.contains(v)) continue;
+          const MaterialId l = acc.getValue(coord(v));
+          labels_[std::size_t(x) + std::size_t(label_extent_[0]) * (y + std::size_t(label_extent_[1]) * z)] = l;
+          uniform_ = uniform_ && (first_ < 0 || l == first_);
+          if (first_ < 0) first_ = l;
         }
   }
 
@@ -178,6 +181,8 @@ class CellBlock {
   int dim_;
   VoxelCoord lo_{}, size_{}, margin_{}, label_extent_{}, node_extent_{};
   std::vector<MaterialId> labels_;
+  MaterialId first_ = -1;
+  bool uniform_ = true;
   std::vector<Vec3> positions_;
   std::vector<std::uint8_t> known_;
   static constexpr std::int8_t unknown = -1;
@@ -230,6 +235,10 @@ class CellIntegrator {
 
   CellIntegral run() {
     const VoxelCoord lo = block_.lo(), n = block_.size();
+    if (block_.uniform()) {
+      add_volume(result_.own, block_.label(lo), lattice_.cell_volume());
+      return std::move(result_);
+    }
     for (int z = 0; z < n[2]; ++z)
       for (int y = 0; y < n[1]; ++y)
         for (int x = 0; x < n[0]; ++x) voxel({lo[0] + x, lo[1] + y, lo[2] + z});
@@ -266,41 +275,30 @@ class CellIntegrator {
     return {v[0] + (k & 1), v[1] + ((k >> 1) & 1), v[2] + ((k >> 2) & 1)};
   }
 
+  // The deformed voxel as Freudenthal's six tetrahedra 0 -> e_i -> e_i + e_j -> (1,1,1): each
+  // face is split along the diagonal from its lowest corner, like the mesh's faces and the
+  // neighbouring voxels' tetrahedra, so the pieces tile the partition's regions exactly.
   void hexahedron(const std::array<VoxelCoord, 8>& g, MaterialId m) {
     std::array<Vec3, 8> p;
-    Vec3 centre{0, 0, 0};
-    for (int k = 0; k < 8; ++k) {
-      p[k] = block_.position(g[k]);
-      centre += p[k];
-    }
-    centre *= 1.0 / 8;
-    // Each face as (o, o+b, o+b+c, o+c) with b = a+1, c = a+2 (mod 3), split along o -> o+b+c
-    // like the mesh's faces; the upper face is outward along +a, the lower one reversed.
-    for (int a = 0; a < 3; ++a) {
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      for (int side = 0; side < 2; ++side) {
-        const int o = side << a;
-        const int ob = o | (1 << b), obc = o | (1 << b) | (1 << c), oc = o | (1 << c);
-        if (side == 1) {
-          tetrahedron({centre, p[o], p[ob], p[obc]}, m);
-          tetrahedron({centre, p[o], p[obc], p[oc]}, m);
-        } else {
-          tetrahedron({centre, p[o], p[obc], p[ob]}, m);
-          tetrahedron({centre, p[o], p[oc], p[obc]}, m);
-        }
+    for (int k = 0; k < 8; ++k) p[k] = block_.position(g[k]);
+    static constexpr int order[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+    for (int t = 0; t < 6; ++t) {
+      const int v1 = 1 << order[t][0], v2 = v1 | (1 << order[t][1]);
+      // The last three orders are odd permutations: swapping two vertices keeps every piece
+      // positively oriented on the undeformed voxel.
+      if (t < 3) {
+        tetrahedron({p[0], p[v1], p[v2], p[7]}, m);
+      } else {
+        tetrahedron({p[0], p[v2], p[v1], p[7]}, m);
       }
     }
   }
 
   void quad(const std::array<VoxelCoord, 8>& g, MaterialId m) {
     std::array<Vec3, 4> p;
-    Vec3 centre{0, 0, 0};
-    for (int k = 0; k < 4; ++k) {
-      p[k] = block_.position(g[k]);
-      centre += p[k];
-    }
-    centre *= 1.0 / 4;
-    for (int k = 0; k < 4; ++k) triangle({centre, p[k], p[(k + 1) % 4]}, m);
+    for (int k = 0; k < 4; ++k) p[k] = block_.position(g[k]);
+    triangle({p[0], p[1], p[2]}, m);
+    triangle({p[0], p[2], p[3]}, m);
   }
 
   bool inside_cell(const Vec3* points, int count) const {
@@ -354,6 +352,13 @@ struct MeshPiece {
   std::vector<std::pair<std::int64_t, Vec3>> points;  // lattice coordinates
 };
 
+// Sorts a piece's points by key and keeps one per key.
+void compact_points(MeshPiece& piece) {
+  auto& p = piece.points;
+  std::sort(p.begin(), p.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  p.erase(std::unique(p.begin(), p.end(), [](const auto& x, const auto& y) { return x.first == y.first; }), p.end());
+}
+
 std::int64_t node_key(const VoxelLattice& lattice, const VoxelCoord& g) {
   const std::int64_t nx = lattice.voxels[0] + 1, ny = lattice.voxels[1] + 1;
   return g[0] + nx * (g[1] + ny * g[2]);
@@ -403,6 +408,7 @@ MeshPiece interface_faces(const Fields& fields, CellIndex cell) {
   const VoxelLattice& lattice = fields.lattice;
   CellBlock block(fields, cell);
   MeshPiece piece;
+  if (block.uniform()) return piece;
   PieceWriter out(lattice, piece);
   const int dim = lattice.dimension();
   const VoxelCoord lo = block.lo(), n = block.size();
@@ -433,6 +439,7 @@ MeshPiece interface_faces(const Fields& fields, CellIndex cell) {
                    above, below);
         }
       }
+  compact_points(piece);
   return piece;
 }
 
