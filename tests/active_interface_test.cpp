@@ -167,16 +167,27 @@ TEST(ActiveInterface, FacesKeepTheirOrientation2D) {
 }
 
 TEST(ActiveInterface, ErrorFallsAndTheMeshStaysClosed3D) {
-  const Case c = sampled_case(3, 6, 2, ball);
-  const Reconstruction start = seed_mesh(c.seed);
-  const double e0 = score(c.problem, start).e_mixed;
+  const Problem problem = generate_case("sphere-box", {.resolution = 10});
+  const Reconstruction start = seed_mesh(seed(problem));
+  const double e0 = score(problem, start).e_mixed;
   ActiveInterfaceOptions options;
-  options.max_sweeps = 40;
-  const ActiveInterfaceResult r = evolve_active_interface(c.problem, start, options);
-  const Score s = score(c.problem, r.mesh);
-  EXPECT_LT(s.e_mixed, e0 / 3);
+  options.max_sweeps = 60;
+  const ActiveInterfaceResult r = evolve_active_interface(problem, start, options);
+  const Score s = score(problem, r.mesh);
+  EXPECT_LT(s.e_mixed, e0 / 10);
+  EXPECT_LT(s.e_mixed, 0.01);
   EXPECT_EQ(s.open_edges, 0);
-  EXPECT_LT(mean_normal_angle(r.mesh), mean_normal_angle(start));
+  EXPECT_LT(s.partition_defect, 1e-9);
+}
+
+// Every interface face of the ball must keep the outside (0) on its front side iff its normal
+// points away from the centre: an inverted face would point inwards.
+TEST(ActiveInterface, FacesKeepTheirOrientation3D) {
+  const Case c = sampled_case(3, 6, 2, ball);
+  ActiveInterfaceOptions options;
+  options.max_sweeps = 30;
+  const ActiveInterfaceResult r = evolve_active_interface(c.problem, seed_mesh(c.seed), options);
+  EXPECT_EQ(score(c.problem, r.mesh).open_edges, 0);
   for (const Face& f : r.mesh.faces) {
     if (f.front < 0 || f.back < 0) continue;
     const Vec3 a = r.mesh.points[f.vertex[0]], b = r.mesh.points[f.vertex[1]],

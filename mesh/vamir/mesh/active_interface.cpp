@@ -25,11 +25,11 @@ namespace vamir::mesh {
 namespace {
 
 // Fractions of the smallest cell width along each axis (the parallel invariant, see the header).
-constexpr double edge_extent_limit = 0.8;
-constexpr double subdivision_extent = 0.7;
+constexpr double edge_extent_limit = 0.9;
+constexpr double subdivision_extent = 0.85;
 // Coarsening makes edges of at most this many smallest cell widths (below subdivision_extent, so
 // that a collapse is never undone by a split).
-constexpr double coarsening_edge_limit = 0.6;
+constexpr double coarsening_edge_limit = 0.7;
 constexpr double step_limit = 0.1;
 constexpr double hash_bin_size = 1.0;
 constexpr double snap_tolerance = 1e-9;
@@ -155,7 +155,8 @@ struct ActiveInterface::State {
         grid(p.grid),
         options(o),
         mesh(std::move(seed_mesh)),
-        hash(p.grid.bounds().lo, smallest_widths(p.grid) * hash_bin_size, p.grid.dimension) {
+        hash(p.grid.bounds(), smallest_widths(p.grid) * hash_bin_size, p.grid.dimension,
+             4 * p.grid.cell_count()) {
     domain = grid.bounds();
     const Vec3 h_min = smallest_widths(grid);
     max_step = h_min * step_limit;
@@ -664,8 +665,21 @@ struct ActiveInterface::State {
       for (const std::uint32_t w : topology.neighbours[v])
         if (w != u && norm(q - mesh.points[w]) > max_face_size) return false;
     if (!edges_stay_short(v, q) || !face_stays_valid(v, q, u)) return false;
-    if (topology.role[v] == VertexRole::boundary_patch) return true;
+    // A flat fan that no face flips covers the same polygon after the collapse: nothing moves.
+    if (topology.role[v] == VertexRole::boundary_patch || flat_fan(v)) return true;
     return !crosses_nearby_faces(v, q, scratch, u);
+  }
+
+  // Whether all of v's faces lie exactly in one plane (the flat parts of a blocky seed mesh).
+  bool flat_fan(std::uint32_t v) const {
+    const auto fan = topology.vertex_faces[v];
+    if (grid.dimension != 3 || fan.empty()) return false;
+    const Face& first = mesh.faces[fan[0]];
+    const Vec3 &a = mesh.points[first.vertex[0]], &b = mesh.points[first.vertex[1]],
+               &c = mesh.points[first.vertex[2]];
+    for (const std::uint32_t u : topology.neighbours[v])
+      if (orient3d(a, b, c, mesh.points[u]) != 0) return false;
+    return orient3d(a, b, c, mesh.points[v]) == 0;
   }
 
   void collapse(std::uint32_t v, std::uint32_t u) {

@@ -41,7 +41,7 @@
 // of a sweep every vertex is assigned the block of the cell holding it; the colours run one after
 // another, and within a colour all blocks are updated in parallel, each block's vertices
 // sequentially in an order drawn from (random seed, sweep, vertex). Invariant: every edge is
-// shorter than max_edge_extent = 0.6 and every step at most max_step = 0.1 of the smallest
+// shorter than max_edge_extent = 0.9 and every step at most max_step = 0.1 of the smallest
 // cell width along each axis. Then a moving vertex's 1-ring, its swept region and every face it
 // reads stay within its block grown by one cell, and two blocks of one colour, two cells apart,
 // grown by one cell share no cell: concurrent updates touch disjoint cells and vertices. Each
@@ -85,7 +85,7 @@ struct ActiveInterfaceOptions {
   /// with every subdivision pass, edges shorter than this many mean cell widths are collapsed
   /// where that keeps the topology, junctions and faces valid. 0: never. Applied in 3D only:
   /// 2D meshes are small, and keeping them fine keeps thin features and sharp corners.
-  double coarsening = 0.4;
+  double coarsening = 0.25;
   int coarsen_after = 5;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges

@@ -13,15 +13,23 @@ namespace {
 
 using Pair = std::pair<std::uint32_t, std::uint32_t>;
 
-IndexLists lists_from_pairs(std::size_t count, std::vector<Pair> pairs) {
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+// Lists from (list, item) pairs by a counting sort; each list sorted, duplicates dropped.
+IndexLists lists_from_pairs(std::size_t count, const std::vector<Pair>& pairs) {
+  std::vector<std::uint32_t> start(count + 1, 0);
+  for (const auto& p : pairs) ++start[p.first + 1];
+  for (std::size_t i = 0; i < count; ++i) start[i + 1] += start[i];
+  std::vector<std::uint32_t> items(pairs.size());
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  for (const auto& p : pairs) items[cursor[p.first]++] = p.second;
   IndexLists lists;
   lists.offsets.assign(count + 1, 0);
-  for (const auto& p : pairs) ++lists.offsets[p.first + 1];
-  for (std::size_t i = 0; i < count; ++i) lists.offsets[i + 1] += lists.offsets[i];
-  lists.items.reserve(pairs.size());
-  for (const auto& p : pairs) lists.items.push_back(p.second);
+  lists.items.reserve(items.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto first = items.begin() + start[i], last = items.begin() + start[i + 1];
+    std::sort(first, last);
+    lists.items.insert(lists.items.end(), first, std::unique(first, last));
+    lists.offsets[i + 1] = std::uint32_t(lists.items.size());
+  }
   return lists;
 }
 
@@ -121,8 +129,8 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
       adjacent.emplace_back(a, b);
       adjacent.emplace_back(b, a);
     }
-  result.vertex_faces = lists_from_pairs(count, std::move(incident));
-  result.neighbours = lists_from_pairs(count, std::move(adjacent));
+  result.vertex_faces = lists_from_pairs(count, incident);
+  result.neighbours = lists_from_pairs(count, adjacent);
 
   result.held_axes.resize(count);
   for (std::size_t v = 0; v < count; ++v)
@@ -139,7 +147,7 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
   } else {
     junction = junction_flags_2d(mesh, result.vertex_faces);
   }
-  const IndexLists junction_neighbours = lists_from_pairs(count, std::move(along_junctions));
+  const IndexLists junction_neighbours = lists_from_pairs(count, along_junctions);
 
   result.role.resize(count);
   std::vector<Pair> smoothing;
@@ -159,7 +167,7 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
       if (on_same_planes) smoothing.emplace_back(v, u);
     }
   }
-  result.smoothing = lists_from_pairs(count, std::move(smoothing));
+  result.smoothing = lists_from_pairs(count, smoothing);
   return result;
 }
 

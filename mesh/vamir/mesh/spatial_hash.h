@@ -1,6 +1,6 @@
 #pragma once
-// A static spatial hash of faces by bounding box, rebuilt once per sweep of the active interface
-// and read concurrently during it.
+// A static spatial index of faces by bounding box over uniform bins, rebuilt once per sweep of
+// the active interface and read concurrently during it.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -13,12 +13,13 @@ namespace vamir::mesh {
 
 class FaceHash {
  public:
-  /// Uniform bins of size `bin` (world units, per axis) anchored at `origin`.
-  FaceHash(Vec3 origin, Vec3 bin, int dimension);
+  /// Uniform bins of at least `bin` (world units, per axis) covering `domain`; bins are enlarged
+  /// so that there are at most about `max_bins` of them.
+  FaceHash(const Box& domain, Vec3 bin, int dimension, std::int64_t max_bins);
 
   /// Replaces the contents by `faces` (those with `include(face)`), each in every bin its bounding
-  /// box, grown by `margin` per axis, overlaps. The margin lets the hash stay valid while vertices
-  /// move by at most `margin` after the build.
+  /// box, grown by `margin` per axis, overlaps. The margin lets the index stay valid while
+  /// vertices move by at most `margin` after the build.
   template <class Include>
   void build(const Reconstruction& mesh, Vec3 margin, const Include& include) {
     std::vector<std::uint32_t> selected;
@@ -33,17 +34,14 @@ class FaceHash {
 
  private:
   void build_from(const Reconstruction& mesh, Vec3 margin, std::span<const std::uint32_t> faces);
-  std::uint64_t key(int i, int j, int k) const;
   int bin_of(int axis, double x) const;
-  const std::uint32_t* find(std::uint64_t key, std::uint32_t& count) const;
+  std::int64_t index(int i, int j, int k) const {
+    return i + std::int64_t(bins_[0]) * (j + std::int64_t(bins_[1]) * k);
+  }
 
   Vec3 origin_, inverse_bin_;
-  int dimension_;
-  struct Slot {
-    std::uint64_t key = ~std::uint64_t(0);
-    std::uint32_t begin = 0, end = 0;
-  };
-  std::vector<Slot> table_;  // open addressing, power-of-two size
+  std::array<int, 3> bins_{1, 1, 1};
+  std::vector<std::uint32_t> offsets_;  // per bin, into faces_ (CSR)
   std::vector<std::uint32_t> faces_;
   std::vector<std::array<int, 3>> first_bin_;  // per face: the lowest bin it occupies
   std::vector<Box> boxes_;                     // per face: its grown box
