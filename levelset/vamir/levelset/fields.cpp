@@ -325,7 +325,11 @@ Fields initial_fields(const Seed& seed, const VoxelLattice& lattice, int materia
   return fields;
 }
 
-PartitionCounts project_to_partition(Fields& fields) { return partition_pass(fields); }
+PartitionCounts project_to_partition(Fields& fields) {
+  const PartitionCounts counts = partition_pass(fields);
+  openvdb::tools::prune(fields.labels->tree());
+  return counts;
+}
 
 PartitionCounts partition_counts(const Fields& fields) { return partition_pass(fields); }
 

@@ -59,7 +59,10 @@ class CellBlock {
   bool uniform() const { return uniform_; }
 
   /// The label of voxel v (within one voxel of the cell), -1 outside the domain.
-  MaterialId label(const VoxelCoord& v) const { return labels_[label_slot(v)]; }
+  MaterialId label(const VoxelCoord& v) const {
+    if (labels_.empty()) return lattice_.contains(v) ? first_ : -1;
+    return labels_[label_slot(v)];
+  }
 
   /// True when the domain voxels around node g (on the cell's lattice) carry several labels.
   bool moved(const VoxelCoord& g) {
@@ -100,9 +103,36 @@ class CellBlock {
     return std::size_t(x) + std::size_t(node_extent_[0]) * (y + std::size_t(node_extent_[1]) * z);
   }
 
+  // When the block lies in tiles of one label (the label grid is pruned after every
+  // projection), the cell is uniform and its labels need not be read one by one.
+  bool in_one_tile_label(LabelAccessor& acc) {
+    constexpr int leaf = int(openvdb::Int32Tree::LeafNodeType::DIM);
+    VoxelCoord lo{}, hi{};
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::max(lo_[a] - margin_[a], 0);
+      hi[a] = std::min(lo_[a] + size_[a] + margin_[a], lattice_.voxels[a]) - 1;
+    }
+    const auto first = [](int v) { return v & ~(leaf - 1); };
+    for (int z = first(lo[2]); z <= hi[2]; z += leaf)
+      for (int y = first(lo[1]); y <= hi[1]; y += leaf)
+        for (int x = first(lo[0]); x <= hi[0]; x += leaf) {
+          const Coord o(x, y, z);
+          if (acc.probeConstLeaf(o)) return false;
+          const MaterialId l = acc.getValue(o);
+          if (first_ >= 0 && l != first_) return false;
+          first_ = l;
+        }
+    return true;
+  }
+
   void load_labels() {
-    labels_.assign(std::size_t(label_extent_[0]) * label_extent_[1] * label_extent_[2], -1);
     LabelAccessor acc = fields_.labels->getConstUnsafeAccessor();
+    if (in_one_tile_label(acc)) {
+      labels_.clear();
+      return;
+    }
+    first_ = -1;
+    labels_.assign(std::size_t(label_extent_[0]) * label_extent_[1] * label_extent_[2], -1);
     for (int z = 0; z < label_extent_[2]; ++z)
       for (int y = 0; y < label_extent_[1]; ++y)
         for (int x = 0; x < label_extent_[0]; ++x) {
@@ -137,11 +167,17 @@ class CellBlock {
 
   // Where phi_a - phi_b changes sign on the segment between the centres of p (label a) and q
   // (label b), by linear interpolation; the midpoint when the values disagree with the labels.
-  Vec3 crossing(const VoxelCoord& p, MaterialId a, const VoxelCoord& q, MaterialId b) {
-    const double dp = double(phi(a, p)) - double(phi(b, p));
-    const double dq = double(phi(a, q)) - double(phi(b, q));
-    const double denominator = dp - dq;
-    const double t = denominator < 0 ? std::clamp(dp / denominator, 0.0, 1.0) : 0.5;
+  // Each edge is shared by the nodes around it, so its parameter is kept once computed.
+  Vec3 crossing(const VoxelCoord& p, MaterialId a, int axis, MaterialId b) {
+    const VoxelCoord q = offset(p, axis);
+    if (crossings_.empty()) crossings_.assign(labels_.size() * 3, -1.0);
+    double& t = crossings_[label_slot(p) * 3 + axis];
+    if (t < 0) {
+      const double dp = double(phi(a, p)) - double(phi(b, p));
+      const double dq = double(phi(a, q)) - double(phi(b, q));
+      const double denominator = dp - dq;
+      t = denominator < 0 ? std::clamp(dp / denominator, 0.0, 1.0) : 0.5;
+    }
     const Vec3 cp = voxel_centre(p), cq = voxel_centre(q);
     return cp + t * (cq - cp);
   }
@@ -162,7 +198,7 @@ class CellBlock {
           const VoxelCoord q = offset(p, a);
           const MaterialId la = label(p), lb = label(q);
           if (la < 0 || lb < 0 || la == lb) continue;
-          sum += crossing(p, la, q, lb);
+          sum += crossing(p, la, a, lb);
           ++count;
         }
     }
@@ -183,6 +219,7 @@ class CellBlock {
   std::vector<MaterialId> labels_;
   MaterialId first_ = -1;
   bool uniform_ = true;
+  std::vector<double> crossings_;  // per block voxel and axis: edge parameter, -1 unknown
   std::vector<Vec3> positions_;
   std::vector<std::uint8_t> known_;
   static constexpr std::int8_t unknown = -1;
