@@ -26,13 +26,21 @@
 //  - make an edge reach max_edge_extent along an axis;
 //  - flip a face (3D: its normal turns by 90 degrees or more; 2D: the segment reverses), shrink
 //    it below min_face_size, or (3D) bring a triangle below min_quality when it gets worse;
-//  - against every face near the move (a spatial hash of the non-boundary faces): carry p
-//    through the face (segment p p'), make a new face cross it (new edges against the face, the
-//    face's edges against the new face, leaving out contacts at shared vertices), or sweep over
-//    one of its vertices (a vertex strictly inside a swept tetrahedron or triangle); the same
-//    vertex test is made for p's own 1-ring, which catches sheets turning through each other
-//    about a junction edge. Faces lying in the domain boundary are not hashed: no point can
-//    leave the domain, so none can cross them.
+//  - inside a two-material sheet (3D): fold an edge of p's fan or an outer edge of it, i.e. turn
+//    the consistently oriented normals of the two faces on the edge more than 150 degrees apart,
+//    and further than before;
+//  - against the faces near the move (a spatial index of the non-boundary faces, rebuilt every
+//    sweep with boxes grown by max_step): carry p through a face (segment p p'), make a new face
+//    cross one (new edges against the face, the face's edges against the new face, leaving out
+//    contacts at shared vertices), or sweep over one of its vertices (a vertex strictly inside a
+//    swept tetrahedron or triangle). Faces that provably meet a swept tetrahedron at most in
+//    shared vertices (a separating plane of the tetrahedron) are passed over. For a sheet vertex
+//    the faces touching its 1-ring are left to the fold test; for junction vertices (and in 2D)
+//    they are tested, and p's 1-ring vertices are tested against the swept simplices too, which
+//    catches sheets turning through each other about a junction edge. Faces lying in the domain
+//    boundary are not indexed: no point can leave the domain, so none can cross them.
+// The tests use plain double arithmetic (no exact predicates): they guard against folds and
+// crossings made by a step, not against contacts at the last bit.
 // Vertices whose faces all lie in one domain-boundary plane move within it, sweep no volume and
 // are only checked for flips and degeneracy.
 //
