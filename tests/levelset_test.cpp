@@ -331,6 +331,34 @@ TEST(LevelSetStrategy, EvolvesThroughTheRegistryAndSavesTheLevelSets) {
   std::filesystem::remove(path);
 }
 
+// OpenVDB's own reader (vdb_print, from Debian's libopenvdb-tools) finds one level-set grid per
+// material, named after it, in world units on a uniform grid of cubic cells.
+TEST(LevelSetEvolution, SavedLevelSetsReadBackInOpenVdbsTools) {
+  if (std::system("command -v vdb_print > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "vdb_print (Debian package libopenvdb-tools) is not installed";
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = dir / "vamir_levelset_print_test.vdb", listing = dir / "vamir_levelset_print_test.txt";
+  const Grid grid = unit_grid(3, 6);
+  const Seed seed = model_seed(grid, 4, sectors_and_ball);
+  const Problem problem = model_problem(grid, 4, sectors_and_ball, 4);
+  LevelSetEvolution evolution(problem, seed);
+  evolution.step(0.5, 0.75);
+  evolution.save(path.string());
+  const std::string command = "vdb_print -l '" + path.string() + "' > '" + listing.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream in(listing);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string& name : problem.materials) EXPECT_NE(text.find("Name: " + name + "\n"), std::string::npos) << text;
+  std::size_t level_sets = 0;
+  for (std::size_t at = text.find("class: level set"); at != std::string::npos; at = text.find("class: level set", at + 1))
+    ++level_sets;
+  EXPECT_EQ(level_sets, problem.materials.size());
+  EXPECT_NE(text.find("vamir_distance_units: world"), std::string::npos);
+  EXPECT_NE(text.find("voxel size: 0.0417"), std::string::npos) << "a cell of 1/6 over R = 4 voxels";
+  std::filesystem::remove(path);
+  std::filesystem::remove(listing);
+}
+
 TEST(LevelSetStrategy, MapsCommonParametersOntoItsOptions) {
   EvolutionParameters p;
   p.alpha = 0.2;
