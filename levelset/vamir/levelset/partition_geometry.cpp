@@ -258,8 +258,8 @@ double triangle_area(const std::array<Vec3, 3>& t) {
 }
 
 // Integrates one cell's voxels: a voxel whose corners all stay put is the cell's own; a deformed
-// one is split into simplices from its centre, each clipped against the cells unless it lies
-// inside the voxel's own cell.
+// one is split into simplices (six tetrahedra, two triangles in 2D), each clipped against the
+// cells (clip.h) unless it lies inside the voxel's own cell.
 class CellIntegrator {
  public:
   CellIntegrator(const Fields& fields, CellIndex cell)
