@@ -31,7 +31,7 @@ constexpr double subdivision_extent = 0.85;
 // that a collapse is never undone by a split).
 constexpr double coarsening_edge_limit = 0.7;
 constexpr double step_limit = 0.1;
-constexpr double hash_bin_size = 1.0;
+constexpr double hash_bin_size = 0.5;
 constexpr double snap_tolerance = 1e-9;
 constexpr int move_attempts = 3;
 // Moves shorter than this many mean cell widths are not made (converged or flat regions).
@@ -156,7 +156,7 @@ struct ActiveInterface::State {
         options(o),
         mesh(std::move(seed_mesh)),
         hash(p.grid.bounds(), smallest_widths(p.grid) * hash_bin_size, p.grid.dimension,
-             4 * p.grid.cell_count()) {
+             8 * p.grid.cell_count()) {
     domain = grid.bounds();
     const Vec3 h_min = smallest_widths(grid);
     max_step = h_min * step_limit;
