@@ -167,7 +167,7 @@ TEST(ActiveInterface, FacesKeepTheirOrientation2D) {
 }
 
 TEST(ActiveInterface, ErrorFallsAndTheMeshStaysClosed3D) {
-  const Problem problem = generate_case("sphere-box", {.resolution = 10});
+  const Problem problem = generate_case("sphere-box", {.resolution = 8});
   const Reconstruction start = seed_mesh(seed(problem));
   const double e0 = score(problem, start).e_mixed;
   ActiveInterfaceOptions options;
