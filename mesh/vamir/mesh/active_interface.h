@@ -67,8 +67,11 @@ namespace vamir::mesh {
 
 /// Parameters of the active interface and their defaults (the one place they are set).
 struct ActiveInterfaceOptions {
-  double alpha = 0.5;  ///< weight of F_int
-  double beta = 0.75;  ///< weight of F_ext; the paper's guide beta = 1.5 alpha (section 7)
+  /// Weight of F_int. Section 7's guide reads "D = 5, alpha = ?, beta = 1.5 alpha (decreased
+  /// during runtime)" with the value of alpha lost in the text; 0.5 (half-way to the neighbours'
+  /// mean per update) is the usual Laplacian relaxation and converged on every case tried.
+  double alpha = 0.5;
+  double beta = 0.75;  ///< weight of F_ext: the paper's beta = 1.5 alpha
   /// Subdivision threshold (section 5): the longest segment (2D, in cell widths) or the largest
   /// triangle area (3D, in cell widths squared) before it is split; the cell width is the mean
   /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision.
