@@ -1,5 +1,6 @@
 add_executable(vamir
   main.cpp
+  compare_command.cpp
   generate_command.cpp
   info_command.cpp
   reconstruct_command.cpp

@@ -74,6 +74,17 @@ add_library(vamir_strategy STATIC
 target_link_libraries(vamir_strategy PUBLIC vamir_model vamir_geometry vamir_topology)
 vamir_warnings(vamir_strategy)
 
+# The classic baselines (PLIC after Youngs, an isosurface after Meredith) and the comparison of
+# every strategy by the one metric.
+add_library(vamir_baselines STATIC
+  vamir/baseline_isosurface.cpp
+  vamir/baseline_plic.cpp
+  vamir/compare.cpp
+  vamir/polyhedral_complex.cpp
+)
+target_link_libraries(vamir_baselines PUBLIC vamir_strategy vamir_geometry vamir_model)
+vamir_warnings(vamir_baselines)
+
 add_library(vamir_core INTERFACE)
-target_link_libraries(vamir_core INTERFACE vamir_model vamir_geometry vamir_io vamir_cases vamir_topology vamir_strategy)
+target_link_libraries(vamir_core INTERFACE vamir_model vamir_geometry vamir_io vamir_cases vamir_topology vamir_strategy vamir_baselines)
 add_library(vamir::core ALIAS vamir_core)

@@ -32,6 +32,20 @@ target_include_directories(vamir_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vamir_picture PUBLIC vamir::core PRIVATE PNG::PNG)
 vamir_warnings(vamir_picture)
 
+# The discrete method of Anderson et al. 2008, a baseline: the blocky seed mesh of an
+# all-discrete Seed; and the comparison's bar chart and picture strips.
+add_library(vamir_discrete STATIC
+  vamir/mesh/baseline_discrete.cpp
+)
+target_link_libraries(vamir_discrete PUBLIC vamir_mesh vamir::core)
+vamir_warnings(vamir_discrete)
+
+add_library(vamir_chart STATIC
+  vamir/mesh/chart.cpp
+)
+target_link_libraries(vamir_chart PUBLIC vamir_picture PRIVATE Freetype::Freetype)
+vamir_warnings(vamir_chart)
+
 add_library(vamir_meshlib INTERFACE)
-target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit vamir_picture)
+target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit vamir_picture vamir_discrete vamir_chart)
 add_library(vamir::mesh ALIAS vamir_meshlib)

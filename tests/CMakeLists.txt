@@ -42,6 +42,7 @@ endif()
 vamir_test(levelset_test vamir::levelset)
 vamir_test(clip_test vamir_geometry)
 vamir_test(score_test vamir_geometry)
+vamir_test(baselines_test vamir::mesh)
 vamir_test(pipeline_test vamir::mesh vamir_cases)
 
 # End-to-end tests of the command line, in Debian's Python.

@@ -5,6 +5,10 @@ add_executable(metric_bench metric_bench.cpp)
 target_link_libraries(metric_bench PRIVATE vamir_geometry benchmark::benchmark)
 vamir_warnings(metric_bench)
 
+add_executable(baselines_bench baselines_bench.cpp)
+target_link_libraries(baselines_bench PRIVATE vamir::mesh benchmark::benchmark)
+vamir_warnings(baselines_bench)
+
 add_executable(levelset_bench levelset_bench.cpp)
 target_link_libraries(levelset_bench PRIVATE vamir::levelset benchmark::benchmark)
 vamir_warnings(levelset_bench)

@@ -1,0 +1,200 @@
+// `vamir compare FILE [--strategies a,b,...] [--json] [--plot OUT.png] [--render DIR]
+//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "commands.h"
+#include "report.h"
+#include "strategies.h"
+#include "vamir/compare.h"
+#include "vamir/error.h"
+#include "vamir/fraction_io.h"
+#include "vamir/mesh/chart.h"
+#include "vamir/mesh/picture.h"
+
+namespace vamir::cli {
+namespace {
+
+struct CompareArguments {
+  std::string input;
+  std::vector<std::string> strategies;
+  bool json = false;
+  std::string plot;
+  std::string render;
+  EvolutionParameters parameters;
+  // CLI11 binds plain values; the optionals are set from the ones given.
+  double alpha = 0, beta = 0, tau = 0, tolerance = 0;
+  int max_sweeps = 0;
+};
+
+bool has_png_extension(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext == "png";
+}
+
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
+
+nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
+                               const CompareArguments& args) {
+  nlohmann::json j;
+  j["input"] = args.input;
+  const SeedStatistics& st = c.seed_statistics;
+  j["seed"] = {{"subdivisions", c.subdivisions},      {"mixed_cells", st.mixed_cells},
+               {"marching_cells", st.marching_cells}, {"discrete_cells", st.discrete_cells},
+               {"potts_sweeps", st.potts_sweeps},     {"seconds", c.seed_seconds}};
+  j["strategies"] = nlohmann::json::array();
+  for (const ComparisonRow& row : c.rows) {
+    nlohmann::json r = score_json(problem, row.score);
+    r["name"] = row.strategy;
+    r["mean_normal_angle"] = row.mean_normal_angle;
+    r["interface_mismatch"] = row.interface_mismatch;
+    r["seconds"] = row.seconds;
+    r["iterations"] = row.iterations;
+    for (const auto& [name, value] : row.parameters) r["parameters"][name] = value;
+    j["strategies"].push_back(r);
+  }
+  return j;
+}
+
+std::string fixed(double value, int precision) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(precision) << value;
+  return out.str();
+}
+
+std::string general(double value) {
+  std::ostringstream out;
+  out << std::setprecision(3) << value;
+  return out.str();
+}
+
+void print_table(std::ostream& out, const Comparison& c, const CompareArguments& args) {
+  out << args.input << ": " << c.seed_statistics.mixed_cells
+      << " mixed cells; one Seed (D = " << c.subdivisions << ", "
+      << c.seed_statistics.marching_cells << " marching, " << c.seed_statistics.discrete_cells
+      << " discrete cells, " << fixed(c.seed_seconds, 2)
+      << " s); every figure from the metric (vamir score)\n";
+  const std::vector<std::pair<std::string, int>> columns = {
+      {"method", 20},    {"E %", 10},   {"max %", 10}, {"mean %", 10},
+      {"defect", 9},     {"open", 7},   {"crack", 9},  {"mismatch", 10},
+      {"angle deg", 10}, {"faces", 10}, {"seconds", 9}};
+  for (const auto& [name, width] : columns) out << std::setw(width) << name;
+  out << "\n";
+  for (const ComparisonRow& row : c.rows) {
+    const Score& s = row.score;
+    out << std::setw(20) << row.strategy << std::setw(10) << general(100 * s.e_mixed)
+        << std::setw(10) << general(100 * s.e_max) << std::setw(10) << general(100 * s.e_all)
+        << std::setw(9) << general(s.partition_defect) << std::setw(7) << s.open_edges
+        << std::setw(9) << general(s.crack_measure) << std::setw(10)
+        << general(row.interface_mismatch) << std::setw(10)
+        << fixed(degrees(row.mean_normal_angle), 2) << std::setw(10) << s.faces << std::setw(9)
+        << fixed(row.seconds, 2) << "\n";
+  }
+  out << "E: the paper's mean over mixed cells of the max error; mean: over all cells; defect: "
+         "max |sum of fractions - 1|;\nopen: unmatched edges (2D: vertices), crack their length "
+         "(2D: count); mismatch: cell-face area (2D: length) where neighbouring\ncells disagree "
+         "(PLIC's crack); angle: mean angle between neighbouring faces of one interface.\n";
+}
+
+void write_plot(const Comparison& c, const CompareArguments& args) {
+  std::vector<ChartBar> bars;
+  for (const ComparisonRow& row : c.rows) bars.push_back({row.strategy, row.score.e_mixed});
+  ChartOptions options;
+  options.title =
+      "E per method (log scale): " + std::filesystem::path(args.input).filename().string();
+  options.y_label = "E";
+  write_png(log_bar_chart(bars, options), args.plot);
+}
+
+void write_renders(const Problem& problem, const Comparison& c, const CompareArguments& args) {
+  std::filesystem::create_directories(args.render);
+  std::vector<std::pair<std::string, Image>> strip;
+  for (const ComparisonRow& row : c.rows) {
+    const Image image = render_2d(problem, row.reconstruction);
+    write_png(image, (std::filesystem::path(args.render) / (row.strategy + ".png")).string());
+    strip.emplace_back(row.strategy, image);
+  }
+  write_png(labelled_strip(strip), (std::filesystem::path(args.render) / "compare.png").string());
+}
+
+void run_compare(CompareArguments& args, const CLI::App& cmd) {
+  if (cmd.count("--alpha")) args.parameters.alpha = args.alpha;
+  if (cmd.count("--beta")) args.parameters.beta = args.beta;
+  if (cmd.count("--tau")) args.parameters.tau = args.tau;
+  if (cmd.count("--tolerance")) args.parameters.tolerance = args.tolerance;
+  if (cmd.count("--max-sweeps")) args.parameters.max_sweeps = args.max_sweeps;
+  if (!args.plot.empty() && !has_png_extension(args.plot))
+    throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
+  const StrategyRegistry registry = strategy_registry();
+
+  const Problem problem = read_fractions(args.input);
+  if (!args.render.empty() && problem.grid.dimension != 2)
+    throw UsageError("--render draws 2D problems only; " + args.input + " is 3D.");
+
+  ComparisonOptions options;
+  options.strategies = args.strategies;
+  options.parameters = args.parameters;
+  options.keep_meshes = args.render.empty() ? KeepMeshes::no : KeepMeshes::yes;
+  if (isatty(STDERR_FILENO) != 0)
+    options.starting = [](const std::string& name) {
+      std::fprintf(stderr, "running %s ...\n", name.c_str());
+    };
+  const Comparison comparison = compare_strategies(problem, registry, options);
+
+  if (args.json)
+    std::cout << std::setw(2) << comparison_json(problem, comparison, args) << "\n";
+  else
+    print_table(std::cout, comparison, args);
+  if (!args.plot.empty()) write_plot(comparison, args);
+  if (!args.render.empty()) write_renders(problem, comparison, args);
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app) {
+  auto args = std::make_shared<CompareArguments>();
+  CLI::App* cmd = app.add_subcommand("compare",
+                                     "Run every strategy and baseline from the same input and Seed "
+                                     "and score each with the metric");
+  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr)")->required();
+  std::string known;
+  for (const auto& name : strategy_registry().names()) known += (known.empty() ? "" : ", ") + name;
+  cmd->add_option("--strategies", args->strategies,
+                  "Comma-separated strategies to run, in order (default: all: " + known + ")")
+      ->delimiter(',');
+  cmd->add_flag("--json", args->json, "Print JSON instead of the table");
+  cmd->add_option("--plot", args->plot,
+                  "Write E per method as a log-scale bar chart (PNG), as the paper's Table 2");
+  cmd->add_option(
+      "--render", args->render,
+      "2D problems: write one picture per method and compare.png, side by side, into this folder");
+  cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
+      ->capture_default_str();
+  cmd->add_option("--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--alpha", args->alpha,
+                  "Weight of the smoothing force (strategy default if unset)");
+  cmd->add_option("--beta", args->beta, "Weight of the volume force (strategy default if unset)");
+  cmd->add_option("--tau", args->tau, "Subdivision threshold (strategy default if unset)");
+  cmd->add_option("--max-sweeps", args->max_sweeps, "Cap on sweeps (strategy default if unset)");
+  cmd->add_option(
+      "--tolerance", args->tolerance,
+      "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
+  cmd->callback([args, cmd] { run_compare(*args, *cmd); });
+}
+
+}  // namespace vamir::cli
