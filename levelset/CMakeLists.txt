@@ -8,6 +8,7 @@ add_library(vamir_levelset STATIC
   vamir/levelset/levelset_options.cpp
   vamir/levelset/levelset_strategy.cpp
   vamir/levelset/partition_geometry.cpp
+  vamir/levelset/vdb_fractions.cpp
   vamir/levelset/voxel_lattice.cpp
 )
 target_include_directories(vamir_levelset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -24,8 +24,10 @@ vamir_warnings(vamir_geometry)
 # Fraction files and reconstruction files.
 add_library(vamir_io STATIC
   vamir/base64.cpp
+  vamir/field_interpolation.cpp
   vamir/fraction_io.cpp
   vamir/mesh_scanner.cpp
+  vamir/npy_io.cpp
   vamir/polydata_ply.cpp
   vamir/polydata_surface.cpp
   vamir/polydata_vtk.cpp

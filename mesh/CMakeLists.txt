@@ -24,13 +24,25 @@ add_library(vamir_explicit STATIC
 target_link_libraries(vamir_explicit PUBLIC vamir_mesh vamir::core)
 vamir_warnings(vamir_explicit)
 
-# 2D pictures of reconstructions (PNG), in the manner of the paper's Fig. 6.
+# 2D pictures of reconstructions (PNG), in the manner of the paper's Fig. 6; pictures of fractions,
+# headless 3D pictures and convergence plots.
 add_library(vamir_picture STATIC
+  vamir/mesh/fraction_picture.cpp
   vamir/mesh/picture.cpp
+  vamir/mesh/plot.cpp
+  vamir/mesh/render3d.cpp
 )
 target_include_directories(vamir_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vamir_picture PUBLIC vamir::core PRIVATE PNG::PNG)
+target_link_libraries(vamir_picture PUBLIC vamir::core PRIVATE PNG::PNG Freetype::Freetype)
 vamir_warnings(vamir_picture)
+
+# Interface statistics (area, curvature, quality) and per-material surface files.
+add_library(vamir_analysis STATIC
+  vamir/mesh/interface_stats.cpp
+  vamir/mesh/split_regions.cpp
+)
+target_link_libraries(vamir_analysis PUBLIC vamir_mesh vamir::core)
+vamir_warnings(vamir_analysis)
 
 # The discrete method of Anderson et al. 2008, a baseline: the blocky seed mesh of an
 # all-discrete Seed; and the comparison's bar chart and picture strips.
@@ -47,5 +59,5 @@ target_link_libraries(vamir_chart PUBLIC vamir_picture PRIVATE Freetype::Freetyp
 vamir_warnings(vamir_chart)
 
 add_library(vamir_meshlib INTERFACE)
-target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit vamir_picture vamir_discrete vamir_chart)
+target_link_libraries(vamir_meshlib INTERFACE vamir_mesh vamir_explicit vamir_picture vamir_analysis vamir_discrete vamir_chart)
 add_library(vamir::mesh ALIAS vamir_meshlib)
