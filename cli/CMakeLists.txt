@@ -3,11 +3,15 @@ add_executable(vamir
   compare_command.cpp
   generate_command.cpp
   info_command.cpp
+  input.cpp
+  plot_command.cpp
   reconstruct_command.cpp
+  render_command.cpp
   report.cpp
   score_command.cpp
   seed_command.cpp
+  stats_command.cpp
   strategies.cpp
 )
-target_link_libraries(vamir PRIVATE vamir::core vamir::mesh CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vamir PRIVATE vamir::core vamir::mesh vamir::levelset CLI11::CLI11 nlohmann_json::nlohmann_json)
 vamir_warnings(vamir)

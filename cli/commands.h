@@ -10,6 +10,9 @@ void add_info_command(CLI::App& app);
 void add_score_command(CLI::App& app);
 void add_seed_command(CLI::App& app);
 void add_reconstruct_command(CLI::App& app);
+void add_stats_command(CLI::App& app);
+void add_render_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 
 }  // namespace vamir::cli

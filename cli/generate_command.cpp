@@ -1,8 +1,13 @@
 // `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--format F] [--layout L]`
+// FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
+#include "input.h"
 #include "vamir/cases.h"
 #include "vamir/fraction_io.h"
 
@@ -23,12 +28,34 @@ std::string case_list() {
   return text;
 }
 
+/// One value when every axis has it, else the values joined by commas (as --spacing reads them).
+std::string axis_list(const std::vector<double>& values) {
+  std::ostringstream out;
+  out << std::setprecision(17);
+  const bool same = std::all_of(values.begin(), values.end(), [&](double v) { return v == values[0]; });
+  for (std::size_t a = 0; a < (same ? 1 : values.size()); ++a) out << (a ? "," : "") << values[a];
+  return out.str();
+}
+
+// A .npy file holds no grid geometry: say what reads it back onto the same grid.
+void print_npy_geometry(const Grid& grid, const std::string& path) {
+  const CellCoord n = grid.cells();
+  std::vector<double> spacing, origin;
+  for (int axis = 0; axis < grid.dimension; ++axis) {
+    spacing.push_back((grid.nodes[axis].back() - grid.nodes[axis].front()) / n[axis]);
+    origin.push_back(grid.nodes[axis].front());
+  }
+  std::cerr << "vamir: note: " << path << " holds no grid geometry; read it back with --spacing "
+            << axis_list(spacing) << " --origin " << axis_list(origin) << "\n";
+}
+
 void run_generate(const GenerateArguments& args) {
   const Problem problem = generate_case(args.name, args.options);
   WriteOptions write;
   write.format = format_from_name(args.format);
   write.layout = layout_from_name(args.layout);
-  write_fractions(problem, args.output, write);
+  write_problem(problem, args.output, write);
+  if (is_npy_path(args.output)) print_npy_geometry(problem.grid, args.output);
 }
 
 }  // namespace
@@ -46,11 +73,12 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--materials", args->options.materials, "Number of materials for voronoi (0: default 8)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
-  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti or .vtr)")->required();
+  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")->required();
   std::vector<std::string> formats;
   for (const auto name : format_names()) formats.emplace_back(name);
   cmd->add_option("--format", args->format,
-                  "File format and encoding (auto: by extension, .vtk binary, .vti/.vtr raw appended)")
+                  "File format and encoding of VTK files (auto: by extension, .vtk binary, .vti/.vtr raw "
+                  "appended; .npy and .vdb: auto only)")
       ->check(CLI::IsMember(formats));
   cmd->add_option("--layout", args->layout,
                   "array_per_material (one array vf_<name> each) or multi_component (one array "

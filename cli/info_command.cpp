@@ -1,11 +1,11 @@
-// `vamir info FILE [--json]`
+// `vamir info FILE [--spacing H..] [--origin X..] [--json]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "vamir/fraction_io.h"
+#include "input.h"
 #include "vamir/problem.h"
 
 namespace vamir::cli {
@@ -13,6 +13,7 @@ namespace {
 
 struct InfoArguments {
   std::string path;
+  InputOptions input;
   bool json = false;
 };
 
@@ -64,7 +65,7 @@ void print_text(const std::string& path, const Problem& problem, const ProblemSu
 }
 
 void run_info(const InfoArguments& args) {
-  const Problem problem = read_fractions(args.path);
+  const Problem problem = read_problem(args.path, args.input);
   const ProblemSummary s = summarize(problem);
   if (args.json)
     std::cout << std::setw(2) << info_json(problem, s) << "\n";
@@ -77,7 +78,8 @@ void run_info(const InfoArguments& args) {
 void add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArguments>();
   CLI::App* cmd = app.add_subcommand("info", "Describe a fraction file: grid, materials, mixed cells");
-  cmd->add_option("FILE", args->path, "Fraction file (.vtk, .vti)")->required();
+  cmd->add_option("FILE", args->path, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  add_input_options(cmd, args->input);
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] { run_info(*args); });
 }

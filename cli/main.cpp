@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   vamir::cli::add_score_command(app);
   vamir::cli::add_seed_command(app);
   vamir::cli::add_reconstruct_command(app);
+  vamir::cli::add_stats_command(app);
+  vamir::cli::add_render_command(app);
+  vamir::cli::add_plot_command(app);
   vamir::cli::add_compare_command(app);
   try {
     app.parse(argc, argv);

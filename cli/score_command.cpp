@@ -1,12 +1,12 @@
-// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--json]`
+// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--spacing H..] [--origin X..] [--json]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "input.h"
 #include "report.h"
 #include "vamir/error.h"
-#include "vamir/fraction_io.h"
 #include "vamir/reconstruction_io.h"
 #include "vamir/score.h"
 
@@ -15,6 +15,7 @@ namespace {
 
 struct ScoreArguments {
   std::string fractions;
+  InputOptions input;
   std::string mesh;
   std::vector<std::string> regions;
   bool json = false;
@@ -51,7 +52,7 @@ Reconstruction regions_reconstruction(const Problem& problem, const std::vector<
 void run_score(const ScoreArguments& args) {
   if (args.mesh.empty() == args.regions.empty())
     throw UsageError("score needs either a MESH file or --region MATERIAL=FILE options (not both)");
-  const Problem problem = read_fractions(args.fractions);
+  const Problem problem = read_problem(args.fractions, args.input);
   const Reconstruction reconstruction =
       args.mesh.empty() ? regions_reconstruction(problem, args.regions) : read_reconstruction(args.mesh);
   const Score s = score(problem, reconstruction);
@@ -70,7 +71,8 @@ void add_score_command(CLI::App& app) {
   auto args = std::make_shared<ScoreArguments>();
   CLI::App* cmd = app.add_subcommand(
       "score", "Score a reconstruction against fractions with the exact metric, from its faces alone");
-  cmd->add_option("FRACTIONS", args->fractions, "Fraction file (.vtk, .vti)")->required();
+  cmd->add_option("FRACTIONS", args->fractions, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  add_input_options(cmd, args->input);
   cmd->add_option("MESH", args->mesh,
                   "Reconstruction file (.vtk/.vtp polydata with front_material/back_material)");
   cmd->add_option("--region", args->regions,

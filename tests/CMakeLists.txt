@@ -44,6 +44,8 @@ vamir_test(pipeline_test vamir::mesh vamir_cases)
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_formats_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_formats_test PROPERTIES LABELS e2e TIMEOUT 600)
 
 # Fraction files read back by VTK itself, and VTK's files read by vamir, in Debian's Python.
 add_executable(fraction_io_roundtrip_tool fraction_io_roundtrip_tool.cpp)
