@@ -213,7 +213,8 @@ double nice_step(double span) {
   return 10 * magnitude;
 }
 
-Axis linear_axis(double lo, double hi, bool pad_to_ticks) {
+/// From the tick at or below lo to the tick at or above hi, in 1-2-5 steps.
+Axis linear_axis(double lo, double hi) {
   if (!(hi > lo)) {
     const double half = lo != 0 ? std::abs(lo) * 0.5 : 0.5;
     lo -= half;
@@ -221,8 +222,8 @@ Axis linear_axis(double lo, double hi, bool pad_to_ticks) {
   }
   const double step = nice_step(hi - lo);
   Axis a;
-  a.lo = pad_to_ticks ? std::floor(lo / step) * step : lo;
-  a.hi = pad_to_ticks ? std::ceil(hi / step) * step : hi;
+  a.lo = std::floor(lo / step) * step;
+  a.hi = std::ceil(hi / step) * step;
   for (double k = std::ceil(a.lo / step - 1e-9); k * step <= a.hi + 1e-9 * step; ++k)
     a.ticks.push_back({k * step == 0 ? 0.0 : k * step, true});
   return a;
@@ -299,9 +300,9 @@ Image plot_series(const std::vector<PlotSeries>& series, const PlotOptions& opti
     throw UsageError(options.y_scale == AxisScale::log
                          ? "nothing to plot: no point has a finite x and a y > 0 for the log axis"
                          : "nothing to plot: no point has finite x and y");
-  const Axis x_axis = linear_axis(x_lo, x_hi, false);
+  const Axis x_axis = linear_axis(x_lo, x_hi);
   const Axis y_axis =
-      options.y_scale == AxisScale::log ? log_axis(y_lo, y_hi) : linear_axis(y_lo, y_hi, true);
+      options.y_scale == AxisScale::log ? log_axis(y_lo, y_hi) : linear_axis(y_lo, y_hi);
 
   const Font font(options.font_file, options.font_pixels);
   const int text = options.font_pixels;

@@ -32,7 +32,8 @@ struct PlotOptions {
 /// Draws every series as a polyline in its categorical colour (material_color of its index),
 /// with a legend when there is more than one. The axes span the data: on a log axis from the
 /// decade below the smallest positive value to the decade above the largest, ticks at decades
-/// (and at 2 and 5 when the span is under two decades); on a linear axis 1-2-5 steps.
+/// (and at 2 and 5 when the span is under two decades); on a linear axis (x always) from the
+/// 1-2-5 step at or below the smallest value to the one at or above the largest.
 /// Points that are not finite, and on a log axis points with y <= 0, are left out (the curve
 /// breaks there).
 /// \throw UsageError when an option is out of range, a series' x and y differ in length, or no
