@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "input.h"
 #include "report.h"
 #include "strategies.h"
 #include "vamir/compare.h"
@@ -27,6 +28,7 @@ namespace {
 
 struct CompareArguments {
   std::string input;
+  InputOptions input_options;
   std::vector<std::string> strategies;
   bool json = false;
   std::string plot;
@@ -140,7 +142,7 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
     throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
   const StrategyRegistry registry = strategy_registry();
 
-  const Problem problem = read_fractions(args.input);
+  const Problem problem = read_problem(args.input, args.input_options);
   if (!args.render.empty() && problem.grid.dimension != 2)
     throw UsageError("--render draws 2D problems only; " + args.input + " is 3D.");
 
@@ -169,7 +171,8 @@ void add_compare_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("compare",
                                      "Run every strategy and baseline from the same input and Seed "
                                      "and score each with the metric");
-  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr)")->required();
+  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  add_input_options(cmd, args->input_options);
   std::string known;
   for (const auto& name : strategy_registry().names()) known += (known.empty() ? "" : ", ") + name;
   cmd->add_option("--strategies", args->strategies,

@@ -1,5 +1,6 @@
 // `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
-//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
+//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
+//  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets OUT.vdb]`
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,11 +15,15 @@
 
 #include "commands.h"
 #include "report.h"
+#include "input.h"
 #include "strategies.h"
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
-#include "vamir/fraction_io.h"
+#include "vamir/field_interpolation.h"
+#include "vamir/mesh/picture.h"
+#include "vamir/mesh/render3d.h"
 #include "vamir/mesh/seed_mesh.h"
+#include "vamir/mesh/split_regions.h"
 #include "vamir/reconstruction_io.h"
 #include "vamir/score.h"
 #include "vamir/seed.h"
@@ -32,6 +37,11 @@ struct ReconstructArguments {
   std::string output;
   std::string report;
   std::string trace;
+  std::string save_levelsets;
+  std::vector<std::string> fields;
+  std::string split_directory;
+  std::string split_format = "ply";
+  InputOptions input_options;
   EvolutionParameters parameters;
   // CLI11 binds plain values; the optionals are set from the ones given.
   double alpha = 0, beta = 0, tau = 0, tolerance = 0;
@@ -61,11 +71,9 @@ std::string lower_extension(const std::string& path) {
 // Fails before any work when the mesh path's format cannot be written.
 void check_output_format(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == "png")
-    throw UsageError("-o " + path + ": PNG pictures are not supported yet; write .vtk, .vtp, .ply or .obj.");
-  if (ext != "vtk" && ext != "vtp" && ext != "ply" && ext != "obj")
-    throw UsageError("-o " + path + ": unknown mesh format '." + ext +
-                     "' (known: .vtk, .vtp, .ply, .obj).");
+  if (ext != "vtk" && ext != "vtp" && ext != "ply" && ext != "obj" && ext != "png")
+    throw UsageError("-o " + path + ": unknown output format '." + ext +
+                     "' (known: .vtk, .vtp, .ply, .obj, .png).");
 }
 
 // A progress line on stderr, only when stderr is a terminal.
@@ -89,25 +97,23 @@ class Progress {
   bool enabled_;
 };
 
-// Per face: the metric's cell error of the cell holding the face's centroid (for pseudocolor).
-std::vector<double> face_cell_errors(const Grid& grid, const Reconstruction& r, const Score& s) {
-  std::vector<double> values(r.faces.size());
-  const int n = r.dimension == 3 ? 3 : 2;
-  for (std::size_t f = 0; f < r.faces.size(); ++f) {
-    Vec3 c;
-    for (int k = 0; k < n; ++k) c += r.points[r.faces[f].vertex[k]];
-    c *= 1.0 / n;
-    const CellCoord cell{grid.locate(0, c.x), grid.locate(1, c.y),
-                         grid.dimension == 3 ? grid.locate(2, c.z) : 0};
-    values[f] = s.cell_error[grid.index(cell)];
+void write_mesh(const Problem& problem, const Reconstruction& r, const Score& s,
+                const ReconstructArguments& args) {
+  const std::string& path = args.output;
+  if (lower_extension(path) == "png") {
+    // 2D as the paper's Fig. 6 (materials filled, the interface drawn, the grid faint); 3D as a
+    // headless picture coloured by material.
+    if (r.dimension == 2)
+      write_picture_2d(problem, r, path);
+    else
+      write_png(render_3d(r), path);
+    return;
   }
-  return values;
-}
-
-void write_mesh(const Problem& problem, const Reconstruction& r, const Score& s, const std::string& path) {
   MeshWriteOptions options;
-  if (lower_extension(path) != "obj")
-    options.face_arrays.push_back({"cell_error", face_cell_errors(problem.grid, r, s)});
+  if (lower_extension(path) != "obj") {
+    options.face_arrays.push_back({"cell_error", face_cell_values(problem.grid, r, s.cell_error)});
+    options.point_arrays = interpolate_fields(problem, r, args.fields);
+  }
   write_reconstruction(r, path, options);
 }
 
@@ -134,13 +140,26 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   if (cmd.count("--tolerance")) args.parameters.tolerance = args.tolerance;
   if (cmd.count("--max-sweeps")) args.parameters.max_sweeps = args.max_sweeps;
   check_output_format(args.output);
-  const StrategyRegistry registry = strategy_registry();
+  if (!args.save_levelsets.empty() && args.strategy != "levelset")
+    throw UsageError("--save-levelsets needs --strategy levelset");
+  if (!args.fields.empty() && (lower_extension(args.output) == "obj" || lower_extension(args.output) == "png"))
+    throw UsageError("--fields needs a mesh format that carries point data (.vtk, .vtp, .ply)");
+  if (!args.split_directory.empty()) region_format_from_name(args.split_format);
+  const StrategyRegistry registry = strategy_registry({.save_levelsets = args.save_levelsets});
   const std::unique_ptr<Strategy> strategy = registry.create(args.strategy, args.parameters);
 
   Stopwatch clock;
   nlohmann::json seconds;
-  const Problem problem = read_fractions(args.input);
+  const Problem problem = read_problem(args.input, args.input_options);
   seconds["read"] = clock.lap();
+  if (!args.split_directory.empty() && problem.grid.dimension != 3)
+    throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input + " is 2D");
+  // Unknown field names fail here, before the evolution's minutes are spent.
+  if (!args.fields.empty()) {
+    Reconstruction empty;
+    empty.dimension = problem.grid.dimension;
+    interpolate_fields(problem, empty, args.fields);
+  }
 
   SeedOptions seed_options;
   seed_options.subdivisions = args.parameters.subdivisions;
@@ -163,7 +182,12 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   const double seed_angle = mean_normal_angle(seed_mesh(labels));
   seconds["score"] = clock.lap();
 
-  write_mesh(problem, result.reconstruction, s, args.output);
+  write_mesh(problem, result.reconstruction, s, args);
+  if (!args.split_directory.empty()) {
+    SplitOptions split;
+    split.format = region_format_from_name(args.split_format);
+    split_regions(result.reconstruction, args.split_directory, split);
+  }
   if (!args.trace.empty()) write_trace(result.trace, args.trace);
   seconds["write"] = clock.lap();
 
@@ -191,17 +215,28 @@ void add_reconstruct_command(CLI::App& app) {
   auto args = std::make_shared<ReconstructArguments>();
   CLI::App* cmd = app.add_subcommand(
       "reconstruct", "Reconstruct smooth, volume-accurate interfaces from a fraction file");
-  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr)")->required();
+  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  add_input_options(cmd, args->input_options);
   std::string known;
   for (const auto& name : strategy_registry().names()) known += (known.empty() ? "" : ", ") + name;
   cmd->add_option("--strategy", args->strategy, "Evolution strategy (" + known + ")")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output,
-                  "Output mesh (.vtk/.vtp with front_material, back_material and cell_error; .ply; .obj)")
+                  "Output mesh (.vtk/.vtp with front_material, back_material and cell_error; .ply; "
+                  ".obj) or a .png picture")
       ->required();
   cmd->add_option("--report", args->report, "Write a JSON report (every figure from the metric)");
   cmd->add_option("--trace", args->trace,
                   "Write the convergence trace as CSV (sweep, the strategy's own error estimate)");
+  cmd->add_option("--fields", args->fields,
+                  "Cell fields of the input to interpolate onto the mesh's points (trilinear)")
+      ->delimiter(',');
+  cmd->add_option("--split-regions", args->split_directory,
+                  "3D: also write one closed surface per material into this directory");
+  cmd->add_option("--split-format", args->split_format, "Format of --split-regions: ply, obj or stl")
+      ->capture_default_str();
+  cmd->add_option("--save-levelsets", args->save_levelsets,
+                  "levelset: write the final level sets, one FloatGrid per material (.vdb)");
   cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
       ->capture_default_str();
   cmd->add_option("--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")

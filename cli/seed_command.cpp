@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "input.h"
 #include "vamir/error.h"
 #include "vamir/fraction_io.h"
 #include "vamir/mesh/region_surfaces.h"
@@ -19,6 +20,7 @@ namespace {
 
 struct SeedArguments {
   std::string input;
+  InputOptions input_options;
   SeedOptions options;
   std::string output;
   std::string surfaces;
@@ -123,7 +125,7 @@ void run_seed(const SeedArguments& args) {
   check_output(args.output);
   Stopwatch clock;
   Timings t;
-  const Problem problem = read_fractions(args.input);
+  const Problem problem = read_problem(args.input, args.input_options);
   if (!args.surfaces.empty() && problem.grid.dimension != 3)
     throw UsageError("--surfaces writes closed 3D surfaces, but " + args.input + " is 2D");
   t.read = clock.lap();
@@ -148,7 +150,8 @@ void add_seed_command(CLI::App& app) {
   auto args = std::make_shared<SeedArguments>();
   CLI::App* cmd = app.add_subcommand(
       "seed", "Run the topology pipeline and write the blocky seed mesh between subcell labels");
-  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr)")->required();
+  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  add_input_options(cmd, args->input_options);
   cmd->add_option("-D,--D,--subdivisions", args->options.subdivisions, "Subcells per cell axis")
       ->capture_default_str();
   cmd->add_option("--seed", args->options.random_seed,

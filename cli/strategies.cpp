@@ -2,14 +2,18 @@
 
 #include "vamir/baseline_isosurface.h"
 #include "vamir/baseline_plic.h"
+#include "vamir/levelset/levelset_strategy.h"
 #include "vamir/mesh/baseline_discrete.h"
 #include "vamir/mesh/explicit_strategy.h"
 
 namespace vamir::cli {
 
-StrategyRegistry strategy_registry() {
+StrategyRegistry strategy_registry(const RegistryOptions& options) {
   StrategyRegistry registry;
   mesh::register_explicit_strategy(registry);
+  levelset::LevelSetOptions levelset_defaults;
+  levelset_defaults.save_path = options.save_levelsets;
+  levelset::register_levelset_strategy(registry, levelset_defaults);
   register_plic_strategy(registry);
   register_isosurface_strategies(registry);
   mesh::register_discrete_strategy(registry);

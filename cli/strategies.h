@@ -1,11 +1,16 @@
 #pragma once
-// The full strategy registry the commands use: every strategy vamir knows, registered by explicit
-// calls (no static initialization).
+// The CLI's registry of every strategy: the paper's method, the level-set evolution and the
+// baselines, registered by explicit calls.
+#include <string>
+
 #include "vamir/strategy.h"
 
 namespace vamir::cli {
 
-/// "explicit" first, then the others as they are added.
-StrategyRegistry strategy_registry();
+struct RegistryOptions {
+  std::string save_levelsets;  ///< levelset: write the final level sets here (.vdb) when not empty
+};
+
+StrategyRegistry strategy_registry(const RegistryOptions& options = {});
 
 }  // namespace vamir::cli

@@ -46,6 +46,8 @@ add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_
 set_tests_properties(cli_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_formats_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_formats_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_formats_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_reconstruct_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_reconstruct_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_reconstruct_test PROPERTIES LABELS e2e TIMEOUT 600)
 
 # Fraction files read back by VTK itself, and VTK's files read by vamir, in Debian's Python.
 add_executable(fraction_io_roundtrip_tool fraction_io_roundtrip_tool.cpp)

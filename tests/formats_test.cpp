@@ -527,13 +527,14 @@ TEST_F(Formats, SplitRegionsScoreBackToTheSameNumbers) {
     merged.materials = p.materials;
     const Score back = score(p, merged);
     SCOPED_TRACE(files[0].path);
-    // The surface files store single-precision coordinates (region_surfaces.h).
-    EXPECT_NEAR(back.e_max, original.e_max, 1e-7);
-    EXPECT_NEAR(back.e_mixed, original.e_mixed, 1e-7);
+    // PLY and OBJ store doubles, STL (by its format) single-precision coordinates.
+    const double tolerance = format == RegionFormat::stl ? 1e-7 : 1e-14;
+    EXPECT_NEAR(back.e_max, original.e_max, tolerance);
+    EXPECT_NEAR(back.e_mixed, original.e_mixed, tolerance);
     EXPECT_EQ(back.open_edges, 0);
-    EXPECT_LT(back.partition_defect, 1e-7);
+    EXPECT_LT(back.partition_defect, format == RegionFormat::stl ? 1e-7 : 1e-12);
     for (int m = 0; m < 3; ++m)
-      EXPECT_NEAR(back.materials[m].reconstructed, original.materials[m].reconstructed, 1e-7);
+      EXPECT_NEAR(back.materials[m].reconstructed, original.materials[m].reconstructed, tolerance);
     for (const auto& entry : fs::directory_iterator(dir))
       EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
   }

@@ -162,16 +162,19 @@ class ObjReader {
   std::vector<std::int64_t> vertices_;
 };
 
-void write_obj_cells(std::ostream& out, const Cells& cells, char key, const Array& front,
-                     const Array& back, std::int64_t first) {
+// Faces grouped by their materials; a plain surface (no material arrays) has no groups.
+void write_obj_cells(std::ostream& out, const Cells& cells, char key, const Array* front,
+                     const Array* back, std::int64_t first) {
   std::optional<std::pair<double, double>> group;
   for (std::int64_t c = 0; c < cells.count(); ++c) {
-    const std::pair<double, double> materials{front.values[std::size_t(first + c)],
-                                              back.values[std::size_t(first + c)]};
-    if (group != materials) {
-      out << "g front_" << std::int64_t(materials.first) << "_back_"
-          << std::int64_t(materials.second) << "\n";
-      group = materials;
+    if (front && back) {
+      const std::pair<double, double> materials{front->values[std::size_t(first + c)],
+                                                back->values[std::size_t(first + c)]};
+      if (group != materials) {
+        out << "g front_" << std::int64_t(materials.first) << "_back_"
+            << std::int64_t(materials.second) << "\n";
+        group = materials;
+      }
     }
     out << key;
     for (const std::int64_t v : cells.cell(c)) out << ' ' << v + 1;
@@ -342,8 +345,8 @@ void write_obj(const PolyData& data, std::ostream& out) {
       out << "# vamir material " << i << " " << encode_name((*data.material_names)[i]) << "\n";
   for (const Vec3& p : data.points)
     out << "v " << format_real(p.x) << ' ' << format_real(p.y) << ' ' << format_real(p.z) << '\n';
-  write_obj_cells(out, data.lines, 'l', *front, *back, data.verts.count());
-  write_obj_cells(out, data.polys, 'f', *front, *back, data.verts.count() + data.lines.count());
+  write_obj_cells(out, data.lines, 'l', front, back, data.verts.count());
+  write_obj_cells(out, data.polys, 'f', front, back, data.verts.count() + data.lines.count());
 }
 
 PolyData read_off(std::string_view bytes, const std::string& source) {

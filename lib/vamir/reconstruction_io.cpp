@@ -431,6 +431,27 @@ void write_reconstruction(const Reconstruction& reconstruction, const std::strin
   });
 }
 
+void write_surface(const TriangleSurface& surface, const std::string& path, Encoding encoding) {
+  const MeshFormat format = mesh_format_from_path(path);
+  if (format != MeshFormat::ply && format != MeshFormat::obj)
+    throw UsageError(path + ": plain surfaces are written as .ply or .obj");
+  PolyData data;
+  data.points = surface.points;
+  for (const auto& t : surface.triangles) {
+    for (const std::int64_t v : t)
+      if (v < 0 || v >= std::int64_t(surface.points.size()))
+        throw UsageError(path + ": a triangle names point " + std::to_string(v) + " of " +
+                         std::to_string(surface.points.size()));
+    data.polys.add(t);
+  }
+  write_atomically(path, [&](std::ostream& out) {
+    if (format == MeshFormat::ply)
+      polydata::write_ply(data, out, encoding);
+    else
+      polydata::write_obj(data, out);
+  });
+}
+
 ReconstructionFile read_reconstruction_file(const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
   if (format == MeshFormat::off || format == MeshFormat::stl)

@@ -22,6 +22,8 @@
 // a first line `# vamir counts <points> <faces>` lets a cut file be detected). OBJ holds no data
 // arrays. In every text format a number that runs into the end of the file is refused, since a
 // cut may have shortened it.
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -71,6 +73,19 @@ struct MeshWriteOptions {
 /// \throw InputError when the file cannot be written.
 void write_reconstruction(const Reconstruction& reconstruction, const std::string& path,
                           const MeshWriteOptions& options = {});
+
+/// A plain closed surface (no materials): points and triangles.
+struct TriangleSurface {
+  std::vector<Vec3> points;
+  std::vector<std::array<std::int64_t, 3>> triangles;
+};
+
+/// Writes `surface` to `path` as .ply (in `encoding`) or .obj, with double-precision
+/// coordinates that read back exactly (read_region), through write_atomically.
+/// \throw UsageError for another extension or an index out of range.
+/// \throw InputError when the file cannot be written.
+void write_surface(const TriangleSurface& surface, const std::string& path,
+                   Encoding encoding = Encoding::binary);
 
 /// A reconstruction file's contents: the reconstruction and its other one-component point and
 /// cell arrays (multi-component arrays are not kept).

@@ -15,11 +15,13 @@
 
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
+#include "vamir/reconstruction_io.h"
 
 namespace vamir {
 namespace {
 
-// OpenMesh's writers store coordinates in single precision; 9 digits read a float back exactly.
+// OpenMesh's writers store coordinates in single precision (STL holds nothing else); 9 digits
+// read a float back exactly.
 constexpr int single_precision_digits = 9;
 
 using Triangle = std::array<std::uint32_t, 3>;
@@ -390,13 +392,40 @@ SurfaceMesh region_surface(const Reconstruction& reconstruction, MaterialId mate
   return mesh;
 }
 
+namespace {
+
+TriangleSurface triangle_surface(const SurfaceMesh& mesh) {
+  TriangleSurface surface;
+  surface.points.reserve(mesh.n_vertices());
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    surface.points.push_back({p[0], p[1], p[2]});
+  }
+  surface.triangles.reserve(mesh.n_faces());
+  for (const auto f : mesh.faces()) {
+    std::array<std::int64_t, 3> t{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) t[k++] = v.idx();
+    surface.triangles.push_back(t);
+  }
+  return surface;
+}
+
+}  // namespace
+
 void write_region_surface(const SurfaceMesh& surface, const std::string& path,
                           const SurfaceWriteOptions& options) {
   const std::string ext = lowercase_extension(path);
   if (ext != "ply" && ext != "obj" && ext != "stl")
     throw UsageError(path + ": unknown surface format '" + ext + "'; known: ply, obj, stl");
+  if (ext != "stl") {
+    // PLY and OBJ in double precision, so the region reads back to the same volumes.
+    write_surface(triangle_surface(surface), path,
+                  options.encoding == SurfaceEncoding::binary ? Encoding::binary : Encoding::ascii);
+    return;
+  }
   OpenMesh::IO::Options flags;
-  if (options.encoding == SurfaceEncoding::binary && ext != "obj")
+  if (options.encoding == SurfaceEncoding::binary)
     flags += OpenMesh::IO::Options::Binary;
   const QuietOpenMeshLog quiet;
   write_atomically(path, [&](std::ostream& out) {

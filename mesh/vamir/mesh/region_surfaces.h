@@ -61,10 +61,10 @@ struct SurfaceWriteOptions {
   SurfaceEncoding encoding = SurfaceEncoding::binary;  ///< PLY and STL; OBJ is always ascii
 };
 
-/// Writes `surface` to `path` with OpenMesh's writers, the format chosen by the extension (.ply,
-/// .obj, .stl, any letter case), through a temporary file renamed on success. Coordinates are
-/// stored in single precision (OpenMesh's writers use floats): these files are for viewing and
-/// other tools; the reconstruction file (reconstruction_io.h) keeps doubles.
+/// Writes `surface` to `path`, the format chosen by the extension (.ply, .obj, .stl, any letter
+/// case), through a temporary file renamed on success. PLY and OBJ keep double-precision
+/// coordinates (write_surface), so read_region gives back the same volumes; STL holds single
+/// precision by its format (written by OpenMesh).
 /// \throw UsageError on another extension; InputError when the file cannot be written.
 void write_region_surface(const SurfaceMesh& surface, const std::string& path,
                           const SurfaceWriteOptions& options = {});
