@@ -31,6 +31,7 @@ if(VAMIR_SLOW_TESTS)
   gtest_discover_tests(explicit_cases_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow TIMEOUT 3600)
 endif()
 vamir_test(levelset_test vamir::levelset)
+vamir_test(strategy_comparison_test vamir::levelset vamir::mesh vamir_cases)
 # formats_test writes VDB files the way other tools do, with OpenVDB itself.
 find_package(OpenVDB REQUIRED)
 vamir_test(formats_test vamir::levelset vamir_cases OpenVDB::openvdb)
