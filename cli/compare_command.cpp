@@ -22,6 +22,7 @@
 #include "vamir/fraction_io.h"
 #include "vamir/mesh/chart.h"
 #include "vamir/mesh/picture.h"
+#include "vamir/mesh/region_surfaces.h"
 
 namespace vamir::cli {
 namespace {
@@ -65,6 +66,9 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
     r["interface_mismatch"] = row.interface_mismatch;
     r["seconds"] = row.seconds;
     r["iterations"] = row.iterations;
+    // Topology beside the volumes: connected pieces of every material's region (region_components).
+    for (MaterialId m = 0; m < problem.material_count(); ++m)
+      r["materials"][m]["components"] = region_components(row.reconstruction, m).solid_components;
     for (const auto& [name, value] : row.parameters) r["parameters"][name] = value;
     j["strategies"].push_back(r);
   }
@@ -149,7 +153,7 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
   ComparisonOptions options;
   options.strategies = args.strategies;
   options.parameters = args.parameters;
-  options.keep_meshes = args.render.empty() ? KeepMeshes::no : KeepMeshes::yes;
+  options.keep_meshes = KeepMeshes::yes;  // for the components and the pictures
   if (isatty(STDERR_FILENO) != 0)
     options.starting = [](const std::string& name) {
       std::fprintf(stderr, "running %s ...\n", name.c_str());

@@ -239,6 +239,7 @@ class Compare(Temp):
                         "mean_normal_angle", "seconds"):
                 self.assertIn(key, row, name)
             self.assertEqual(row["open_edges"], 0, name)
+            self.assertEqual([m["components"] for m in row["materials"]], [1, 1, 1, 1], name)
         # The table's numbers are the metric's: each method's mesh re-scored gives them back.
         for name in rows:
             out = self.path(name + ".vtp")
