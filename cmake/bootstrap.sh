@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libtbb-dev libopenvdb-dev libboost-iostreams-dev libopenmesh-dev
+  libtbb-dev libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libopenmesh-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   python3 python3-vtk9 python3-numpy
