@@ -30,66 +30,50 @@ int FaceHash::bin_of(int axis, double x) const {
 void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
                           std::span<const std::uint32_t> faces) {
   const int n = face_vertex_count(mesh.dimension);
-  first_bin_.assign(mesh.faces.size(), {});
-  boxes_.assign(mesh.faces.size(), {});
+  std::vector<Entry> unsorted(faces.size());
+  std::vector<std::uint32_t> bin(faces.size());
+  reach_ = Vec3{};
   offsets_.assign(std::size_t(index(0, 0, bins_[2])) + 1, 0);
-  // Two passes of a counting sort: count the faces of every bin, then place them.
-  for (int pass = 0; pass < 2; ++pass) {
-    if (pass == 1) {
-      for (std::size_t b = 1; b < offsets_.size(); ++b) offsets_[b] += offsets_[b - 1];
-      faces_.resize(offsets_.back());
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Face& face = mesh.faces[faces[i]];
+    Vec3 lo = mesh.points[face.vertex[0]], hi = lo;
+    for (int k = 1; k < n; ++k) {
+      const Vec3& p = mesh.points[face.vertex[k]];
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
     }
-    for (const std::uint32_t f : faces) {
-      if (pass == 0) {
-        Vec3 lo = mesh.points[mesh.faces[f].vertex[0]], hi = lo;
-        for (int k = 1; k < n; ++k) {
-          const Vec3& p = mesh.points[mesh.faces[f].vertex[k]];
-          for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-        }
-        lo -= margin;
-        hi += margin;
-        boxes_[f] = {lo, hi};
-        first_bin_[f] = {bin_of(0, lo.x), bin_of(1, lo.y), bin_of(2, lo.z)};
-      }
-      const Box& b = boxes_[f];
-      const int i1 = bin_of(0, b.hi.x), j1 = bin_of(1, b.hi.y), k1 = bin_of(2, b.hi.z);
-      for (int k = first_bin_[f][2]; k <= k1; ++k)
-        for (int j = first_bin_[f][1]; j <= j1; ++j)
-          for (int i = first_bin_[f][0]; i <= i1; ++i) {
-            const std::int64_t bin = index(i, j, k);
-            if (pass == 0)
-              ++offsets_[bin + 1];
-            else
-              faces_[offsets_[bin]++] = f;
-          }
-    }
+    lo -= margin;
+    hi += margin;
+    const Vec3 centre = 0.5 * (lo + hi);
+    for (int a = 0; a < 3; ++a) reach_[a] = std::max(reach_[a], 0.5 * (hi[a] - lo[a]));
+    unsorted[i] = {{lo, hi}, faces[i]};
+    bin[i] = std::uint32_t(index(bin_of(0, centre.x), bin_of(1, centre.y), bin_of(2, centre.z)));
+    ++offsets_[bin[i] + 1];
   }
-  // The placing pass advanced every offset to the start of the next bin: shift them back.
-  for (std::size_t b = offsets_.size() - 1; b > 0; --b) offsets_[b] = offsets_[b - 1];
-  offsets_[0] = 0;
+  // A counting sort by bin that keeps the order of the faces within a bin.
+  for (std::size_t b = 1; b < offsets_.size(); ++b) offsets_[b] += offsets_[b - 1];
+  entries_.resize(faces.size());
+  std::vector<std::uint32_t> cursor(offsets_.begin(), offsets_.end() - 1);
+  for (std::size_t i = 0; i < faces.size(); ++i) entries_[cursor[bin[i]]++] = unsorted[i];
 }
 
 void FaceHash::query(const Box& box, std::vector<std::uint32_t>& out) const {
   out.clear();
-  if (offsets_.empty()) return;
-  const int i0 = bin_of(0, box.lo.x), i1 = bin_of(0, box.hi.x);
-  const int j0 = bin_of(1, box.lo.y), j1 = bin_of(1, box.hi.y);
-  const int k0 = bin_of(2, box.lo.z), k1 = bin_of(2, box.hi.z);
+  if (entries_.empty()) return;
+  const int i0 = bin_of(0, box.lo.x - reach_.x), i1 = bin_of(0, box.hi.x + reach_.x);
+  const int j0 = bin_of(1, box.lo.y - reach_.y), j1 = bin_of(1, box.hi.y + reach_.y);
+  const int k0 = bin_of(2, box.lo.z - reach_.z), k1 = bin_of(2, box.hi.z + reach_.z);
   for (int k = k0; k <= k1; ++k)
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const std::int64_t bin = index(i, j, k);
-        // A face is reported from the first bin of the query that it occupies, so only once.
-        for (std::uint32_t n = offsets_[bin]; n < offsets_[bin + 1]; ++n) {
-          const std::uint32_t f = faces_[n];
-          const auto& first = first_bin_[f];
-          const Box& b = boxes_[f];
-          if (std::max(first[0], i0) == i && std::max(first[1], j0) == j &&
-              std::max(first[2], k0) == k && b.lo.x <= box.hi.x && box.lo.x <= b.hi.x &&
-              b.lo.y <= box.hi.y && box.lo.y <= b.hi.y && b.lo.z <= box.hi.z && box.lo.z <= b.hi.z)
-            out.push_back(f);
-        }
+    for (int j = j0; j <= j1; ++j) {
+      // The bins i0..i1 of one row are adjacent in entries_.
+      const auto first = entries_.begin() + offsets_[std::size_t(index(i0, j, k))];
+      const auto last = entries_.begin() + offsets_[std::size_t(index(i1, j, k)) + 1];
+      for (auto e = first; e != last; ++e) {
+        const Box& b = e->box;
+        if (b.lo.x <= box.hi.x && box.lo.x <= b.hi.x && b.lo.y <= box.hi.y && box.lo.y <= b.hi.y &&
+            b.lo.z <= box.hi.z && box.lo.z <= b.hi.z)
+          out.push_back(e->face);
       }
+    }
 }
 
 }  // namespace vamir::mesh

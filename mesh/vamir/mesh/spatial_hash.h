@@ -17,9 +17,9 @@ class FaceHash {
   /// so that there are at most about `max_bins` of them.
   FaceHash(const Box& domain, Vec3 bin, int dimension, std::int64_t max_bins);
 
-  /// Replaces the contents by `faces` (those with `include(face)`), each in every bin its bounding
-  /// box, grown by `margin` per axis, overlaps. The margin lets the index stay valid while
-  /// vertices move by at most `margin` after the build.
+  /// Replaces the contents by `faces` (those with `include(face)`), each with its bounding box
+  /// grown by `margin` per axis. The margin lets the index stay valid while vertices move by at
+  /// most `margin` after the build.
   template <class Include>
   void build(const Reconstruction& mesh, Vec3 margin, const Include& include) {
     std::vector<std::uint32_t> selected;
@@ -33,6 +33,12 @@ class FaceHash {
   void query(const Box& query, std::vector<std::uint32_t>& out) const;
 
  private:
+  // A stored face: its grown box, kept beside the id so that a query reads one array.
+  struct Entry {
+    Box box;
+    std::uint32_t face;
+  };
+
   void build_from(const Reconstruction& mesh, Vec3 margin, std::span<const std::uint32_t> faces);
   int bin_of(int axis, double x) const;
   std::int64_t index(int i, int j, int k) const {
@@ -41,10 +47,11 @@ class FaceHash {
 
   Vec3 origin_, inverse_bin_;
   std::array<int, 3> bins_{1, 1, 1};
-  std::vector<std::uint32_t> offsets_;  // per bin, into faces_ (CSR)
-  std::vector<std::uint32_t> faces_;
-  std::vector<std::array<int, 3>> first_bin_;  // per face: the lowest bin it occupies
-  std::vector<Box> boxes_;                     // per face: its grown box
+  // Every face is stored once, in the bin of its box's centre, so a query reaches the bins of
+  // its box grown by the largest half extent of a stored box.
+  Vec3 reach_;
+  std::vector<std::uint32_t> offsets_;  // per bin, into entries_ (CSR)
+  std::vector<Entry> entries_;
 };
 
 }  // namespace vamir::mesh
