@@ -111,6 +111,7 @@ struct Scratch {
   std::vector<std::uint32_t> candidates;
   std::vector<MaterialId> materials;
   std::vector<SweptFace> swept;
+  std::vector<Vec3> normals_before, normals_after;  // the fold test's fan normals
 };
 
 // The vertices of `face` other than v, in the order that keeps the face's orientation:
@@ -414,7 +415,7 @@ struct ActiveInterface::State {
     // Inside a two-material sheet (3D) folds against the faces around the 1-ring are caught by
     // the dihedral test, so only faces that do not touch the 1-ring are tested for crossings.
     const bool sheet = grid.dimension == 3 && topology.role[v] == VertexRole::interface;
-    if (sheet && folds(v, q, q_vertex)) return true;
+    if (sheet && folds(v, q, q_vertex, scratch)) return true;
     const auto ring = topology.neighbours[v];
     const auto touches_ring = [&](const Face& g) {
       for (int k = 0; k < 3; ++k)
@@ -443,36 +444,49 @@ struct ActiveInterface::State {
     return face.front < face.back ? n : -n;
   }
 
-  static double cosine(const Vec3& x, const Vec3& y) {
-    const double l = norm(x) * norm(y);
-    return l > 0 ? dot(x, y) / l : 1;
+  // Whether the oriented normals x and y of two faces on an edge turn further apart than the fold
+  // limit after a move (x, y) than before (x0, y0): cos(x, y) < fold_cosine and cos(x, y) <
+  // cos(x0, y0), compared without square roots.
+  static bool bent(const Vec3& x0, const Vec3& y0, const Vec3& x, const Vec3& y) {
+    const double after = dot(x, y), lengths = dot(x, x) * dot(y, y);
+    if (!(after < 0 && after * after > fold_cosine * fold_cosine * lengths)) return false;
+    const double before = dot(x0, y0), lengths0 = dot(x0, x0) * dot(y0, y0);
+    // A zero normal counts as cosine 1; otherwise after / sqrt(lengths) < before / sqrt(lengths0)
+    // with after < 0.
+    if (lengths0 == 0 || before >= 0) return true;
+    return after * after * lengths0 > before * before * lengths;
   }
 
   // 3D sheet vertex: whether moving v to q folds an edge of its fan (the faces on either side of
   // a fan edge, or of an outer edge of the fan, would turn their oriented normals more than
   // max_dihedral apart, and more than before). Faces through `skip` (a collapse) are ignored.
-  bool folds(std::uint32_t v, const Vec3& q, std::uint32_t skip) const {
+  bool folds(std::uint32_t v, const Vec3& q, std::uint32_t skip, Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const auto fan = topology.vertex_faces[v];
-    const auto bent = [&](double before, double after) { return after < fold_cosine && after < before; };
+    auto& before = scratch.normals_before;
+    auto& after = scratch.normals_after;
+    before.resize(fan.size());
+    after.resize(fan.size());
+    for (std::size_t i = 0; i < fan.size(); ++i) {
+      before[i] = oriented_normal(fan[i], v, p);
+      after[i] = oriented_normal(fan[i], v, q);
+    }
     for (std::size_t i = 0; i < fan.size(); ++i) {
       const std::uint32_t f = fan[i];
       if (has_vertex(mesh.faces[f], skip, 3)) continue;
-      const Vec3 old_f = oriented_normal(f, v, p), new_f = oriented_normal(f, v, q);
       const Opposite o = opposite(mesh.faces[f], v, 3);
       for (std::size_t j = i + 1; j < fan.size(); ++j) {
-        const std::uint32_t g = fan[j];
-        if (has_vertex(mesh.faces[g], skip, 3)) continue;
-        if (!has_vertex(mesh.faces[g], o.a, 3) && !has_vertex(mesh.faces[g], o.b, 3)) continue;
-        if (bent(cosine(old_f, oriented_normal(g, v, p)), cosine(new_f, oriented_normal(g, v, q))))
-          return true;
+        const Face& g = mesh.faces[fan[j]];
+        if (has_vertex(g, skip, 3)) continue;
+        if (!has_vertex(g, o.a, 3) && !has_vertex(g, o.b, 3)) continue;
+        if (bent(before[i], before[j], after[i], after[j])) return true;
       }
       // The face across the outer edge (a, b).
       const auto fa = topology.vertex_faces[o.a], fb = topology.vertex_faces[o.b];
       for (const std::uint32_t g : fa) {
         if (g == f || !std::binary_search(fb.begin(), fb.end(), g)) continue;
         const Vec3 n = oriented_normal(g, v, p);
-        if (bent(cosine(old_f, n), cosine(new_f, n))) return true;
+        if (bent(before[i], n, after[i], n)) return true;
       }
     }
     return false;
