@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
 
@@ -40,6 +41,9 @@ constexpr std::uint32_t no_vertex = ~std::uint32_t(0);
 // Sheet faces on either side of an edge may not turn their normals further apart than this
 // (cosine of 150 degrees), unless the move makes the edge less sharp.
 constexpr double fold_cosine = -0.866;
+// Domain-boundary vertices this many rings away from any interface are not updated (see
+// movable_vertices): the rings in between give a boundary junction room to move.
+constexpr int idle_rings = 2;
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -112,6 +116,8 @@ struct Scratch {
   std::vector<MaterialId> materials;
   std::vector<SweptFace> swept;
   std::vector<Vec3> normals_before, normals_after;  // the fold test's fan normals
+  std::vector<std::uint32_t> ring_mark;  // per vertex: the stamp of the last query it was in
+  std::uint32_t stamp = 0;
 };
 
 // The vertices of `face` other than v, in the order that keeps the face's orientation:
@@ -139,6 +145,9 @@ struct ActiveInterface::State {
   ActiveInterfaceOptions options;
   Reconstruction mesh;
   InterfaceMesh topology;
+  std::vector<std::uint32_t> movable;  // ascending (see movable_vertices)
+  bool topology_current = false;       // topology and movable describe the mesh
+  tbb::enumerable_thread_specific<Scratch> scratches;  // kept across sweeps: no reallocation
   FaceHash hash;
   std::vector<CellVolumes> volumes;
   std::vector<CellIndex> mixed_cells;
@@ -174,6 +183,7 @@ struct ActiveInterface::State {
     min_face_size = options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
     snap_to_domain(mesh, domain, snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
     subdivide_mesh();
+    update_topology();
     initialize_volumes();
     for (CellIndex c = 0; c < grid.cell_count(); ++c)
       if (is_mixed(problem.fractions.cell(c))) mixed_cells.push_back(c);
@@ -191,8 +201,48 @@ struct ActiveInterface::State {
     s.max_face_size = max_face_size;
     s.max_edge_extent = split_extent;
     const int splits = vamir::mesh::subdivide(mesh, s);
-    topology = interface_mesh(mesh, domain);
+    topology_current = topology_current && splits == 0;
     return splits;
+  }
+
+  // The connectivity is rebuilt when it is next needed, so that a coarsening pass followed by a
+  // subdivision pass costs one rebuild.
+  void update_topology() {
+    if (topology_current) return;
+    topology = interface_mesh(mesh, domain);
+    movable = movable_vertices();
+    topology_current = true;
+  }
+
+  // The vertices a sweep updates: those within idle_rings rings of a vertex on an interface face
+  // or between faces of different materials, unless fixed. The rest lie in the domain boundary
+  // inside one material, where a move sweeps no volume and only reshapes faces in the plane.
+  std::vector<std::uint32_t> movable_vertices() const {
+    const std::size_t count = mesh.points.size();
+    std::vector<char> near(count, 0);
+    std::vector<std::uint32_t> front;
+    for (std::uint32_t v = 0; v < count; ++v) {
+      MaterialId first = -1;
+      bool source = false;
+      for (const std::uint32_t f : topology.vertex_faces[v]) {
+        const Face& face = mesh.faces[f];
+        const MaterialId inside = face.front >= 0 ? face.front : face.back;
+        source = source || (face.front >= 0 && face.back >= 0) || (first >= 0 && inside != first);
+        first = inside;
+      }
+      if (source) near[v] = 1, front.push_back(v);
+    }
+    for (int ring = 0; ring < idle_rings; ++ring) {
+      std::vector<std::uint32_t> next;
+      for (const std::uint32_t v : front)
+        for (const std::uint32_t u : topology.neighbours[v])
+          if (!near[u]) near[u] = 1, next.push_back(u);
+      front = std::move(next);
+    }
+    std::vector<std::uint32_t> result;
+    for (std::uint32_t v = 0; v < count; ++v)
+      if (near[v] && topology.held_axes[v] != 7) result.push_back(v);
+    return result;
   }
 
   void initialize_volumes() {
@@ -416,18 +466,26 @@ struct ActiveInterface::State {
     // the dihedral test, so only faces that do not touch the 1-ring are tested for crossings.
     const bool sheet = grid.dimension == 3 && topology.role[v] == VertexRole::interface;
     if (sheet && folds(v, q, q_vertex, scratch)) return true;
-    const auto ring = topology.neighbours[v];
+    // v and its 1-ring carry this query's stamp, so a face is recognised by three lookups.
+    auto& mark = scratch.ring_mark;
+    if (mark.size() < mesh.points.size()) mark.resize(mesh.points.size(), 0);
+    if (++scratch.stamp == 0) std::fill(mark.begin(), mark.end(), 0), scratch.stamp = 1;
+    mark[v] = scratch.stamp;
+    for (const std::uint32_t u : topology.neighbours[v]) mark[u] = scratch.stamp;
     const auto touches_ring = [&](const Face& g) {
-      for (int k = 0; k < 3; ++k)
-        if (std::binary_search(ring.begin(), ring.end(), g.vertex[k])) return true;
-      return false;
+      return mark[g.vertex[0]] == scratch.stamp || mark[g.vertex[1]] == scratch.stamp ||
+             mark[g.vertex[2]] == scratch.stamp;
     };
     hash.query(box, scratch.candidates);
     for (const std::uint32_t g : scratch.candidates) {
       const Face& face = mesh.faces[g];
-      if (has_vertex(face, v, grid.dimension) || (!dead_faces.empty() && dead_faces[g])) continue;
+      // The face's vertex ids first: they reject most candidates (a sheet's own nearby faces)
+      // before its points are read.
+      if (has_vertex(face, v, grid.dimension) || (sheet && touches_ring(face)) ||
+          (!dead_faces.empty() && dead_faces[g]))
+        continue;
       const Box gbox = face_box(face);
-      if (!overlap(gbox, box) || (sheet && touches_ring(face))) continue;
+      if (!overlap(gbox, box)) continue;
       if (grid.dimension == 3 ? crosses_3d(v, q, q_vertex, face, gbox, scratch)
                               : crosses_2d(v, q, q_vertex, face, gbox, scratch))
         return true;
@@ -460,6 +518,7 @@ struct ActiveInterface::State {
   // 3D sheet vertex: whether moving v to q folds an edge of its fan (the faces on either side of
   // a fan edge, or of an outer edge of the fan, would turn their oriented normals more than
   // max_dihedral apart, and more than before). Faces through `skip` (a collapse) are ignored.
+  // Every edge at a sheet vertex joins two fan faces, found across it (face_across).
   bool folds(std::uint32_t v, const Vec3& q, std::uint32_t skip, Scratch& scratch) const {
     const Vec3& p = mesh.points[v];
     const auto fan = topology.vertex_faces[v];
@@ -473,21 +532,30 @@ struct ActiveInterface::State {
     }
     for (std::size_t i = 0; i < fan.size(); ++i) {
       const std::uint32_t f = fan[i];
-      if (has_vertex(mesh.faces[f], skip, 3)) continue;
-      const Opposite o = opposite(mesh.faces[f], v, 3);
-      for (std::size_t j = i + 1; j < fan.size(); ++j) {
-        const Face& g = mesh.faces[fan[j]];
-        if (has_vertex(g, skip, 3)) continue;
-        if (!has_vertex(g, o.a, 3) && !has_vertex(g, o.b, 3)) continue;
+      const Face& face = mesh.faces[f];
+      if (has_vertex(face, skip, 3)) continue;
+      const int k = face.vertex[0] == v ? 0 : (face.vertex[1] == v ? 1 : 2);
+      const auto& across = topology.face_across[f];
+      // The fan faces across (v, a) and (b, v), each pair once.
+      for (const int edge : {k, (k + 2) % 3}) {
+        const std::uint32_t g = across[edge];
+        if (g == no_face || g <= f || has_vertex(mesh.faces[g], skip, 3)) continue;
+        const std::size_t j = std::size_t(std::lower_bound(fan.begin(), fan.end(), g) - fan.begin());
         if (bent(before[i], before[j], after[i], after[j])) return true;
       }
-      // The face across the outer edge (a, b).
-      const auto fa = topology.vertex_faces[o.a], fb = topology.vertex_faces[o.b];
-      for (const std::uint32_t g : fa) {
-        if (g == f || !std::binary_search(fb.begin(), fb.end(), g)) continue;
+      // The faces across the outer edge (a, b): one unless (a, b) is a junction edge.
+      const auto outer_bent = [&](std::uint32_t g) {
         const Vec3 n = oriented_normal(g, v, p);
-        if (bent(before[i], n, after[i], n)) return true;
+        return bent(before[i], n, after[i], n);
+      };
+      if (const std::uint32_t g = across[(k + 1) % 3]; g != no_face) {
+        if (outer_bent(g)) return true;
+        continue;
       }
+      const Opposite o = opposite(face, v, 3);
+      const auto fa = topology.vertex_faces[o.a], fb = topology.vertex_faces[o.b];
+      for (const std::uint32_t g : fa)
+        if (g != f && std::binary_search(fb.begin(), fb.end(), g) && outer_bent(g)) return true;
     }
     return false;
   }
@@ -532,7 +600,6 @@ struct ActiveInterface::State {
   // One update of control point v (section 5): a random material, F, p' = p + F.
   bool update_vertex(std::uint32_t v, RandomStream& random, double alpha, double beta,
                      const CellCoord& block, Scratch& scratch) {
-    if (topology.held_axes[v] == 7) return false;
     auto& materials = scratch.materials;
     materials.clear();
     for (const std::uint32_t f : topology.vertex_faces[v]) {
@@ -567,6 +634,7 @@ struct ActiveInterface::State {
   }
 
   SweepStatistics sweep(double alpha, double beta) {
+    update_topology();
     hash.build(mesh, max_step, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
 
     // Every vertex's block (of the cell holding it now), colour and random rank.
@@ -577,14 +645,14 @@ struct ActiveInterface::State {
       std::uint64_t rank;
       std::uint32_t vertex;
     };
-    std::vector<Item> items(mesh.points.size());
-    tbb::parallel_for(std::size_t(0), mesh.points.size(), [&](std::size_t v) {
+    std::vector<Item> items(movable.size());
+    tbb::parallel_for(std::size_t(0), movable.size(), [&](std::size_t i) {
+      const std::uint32_t v = movable[i];
       const CellCoord c = cell_holding(mesh.points[v]);
       const CellCoord b{c[0] / 2, c[1] / 2, c[2] / 2};
       const std::uint64_t colour = (b[0] & 1) | ((b[1] & 1) << 1) | ((b[2] & 1) << 2);
       const std::uint64_t index = b[0] + std::uint64_t(blocks[0]) * (b[1] + std::uint64_t(blocks[1]) * b[2]);
-      items[v] = {(colour << 56) | index, RandomStream(options.random_seed, std::uint64_t(sweeps), v).next(),
-                  std::uint32_t(v)};
+      items[i] = {(colour << 56) | index, RandomStream(options.random_seed, std::uint64_t(sweeps), v).next(), v};
     });
     tbb::parallel_sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
       return std::tie(x.group, x.rank, x.vertex) < std::tie(y.group, y.rank, y.vertex);
@@ -603,7 +671,7 @@ struct ActiveInterface::State {
       std::size_t last = first;
       while (last + 1 < block_start.size() && (items[block_start[last]].group >> 56) == colour) ++last;
       tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last), [&](const auto& range) {
-        Scratch scratch;
+        Scratch& scratch = scratches.local();
         std::int64_t tried = 0, moved = 0;
         for (std::size_t blk = range.begin(); blk != range.end(); ++blk) {
           const std::uint64_t index = items[block_start[blk]].group & ((std::uint64_t(1) << 56) - 1);
@@ -735,12 +803,13 @@ struct ActiveInterface::State {
   int coarsen() {
     const double shorter_than = options.coarsening * cell_width;
     if (shorter_than <= 0) return 0;
+    update_topology();
     const Vec3 margin = grid.dimension == 3 ? Vec3{shorter_than, shorter_than, shorter_than}
                                             : Vec3{shorter_than, shorter_than, 0};
     hash.build(mesh, margin, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
     dead_faces.assign(mesh.faces.size(), 0);
     std::vector<char> locked(mesh.points.size(), 0);
-    Scratch scratch;
+    Scratch& scratch = scratches.local();
     std::vector<std::pair<double, std::uint32_t>> nearest;
     int merges = 0;
     for (std::uint32_t v = 0; v < mesh.points.size(); ++v) {
@@ -762,7 +831,7 @@ struct ActiveInterface::State {
       }
     }
     compact();
-    topology = interface_mesh(mesh, domain);
+    topology_current = false;
     return merges;
   }
 

@@ -42,7 +42,9 @@
 // The tests use plain double arithmetic (no exact predicates): they guard against folds and
 // crossings made by a step, not against contacts at the last bit.
 // Vertices whose faces all lie in one domain-boundary plane move within it, sweep no volume and
-// are only checked for flips and degeneracy.
+// are only checked for flips and degeneracy. Those more than two rings away from every vertex of
+// an interface face or of faces of two materials are not updated at all: their moves would only
+// reshape the triangles of a pure boundary patch.
 //
 // Parallel updates (deterministic for any thread count): cells are grouped into blocks of 2 per
 // axis, coloured by the parity of the block coordinates (4 colours in 2D, 8 in 3D). At the start

@@ -1,6 +1,7 @@
 #include "vamir/mesh/interface_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <tuple>
@@ -59,6 +60,7 @@ std::uint8_t held_axes_of(const Vec3& p, const Box& domain, int dimension) {
 struct Incidence {
   std::uint32_t key_a, key_b;  // the edge's vertices (2D: the vertex twice)
   std::uint32_t face;
+  std::uint8_t edge;  // k: the face's edge from vertex k to vertex k + 1
 };
 
 std::vector<char> junction_flags_2d(const Reconstruction& mesh, const IndexLists& vertex_faces) {
@@ -71,27 +73,45 @@ std::vector<char> junction_flags_2d(const Reconstruction& mesh, const IndexLists
   return junction;
 }
 
-// 3D: the junction edges as vertex pairs (a < b), and per vertex whether it touches one.
-std::vector<Pair> junction_edges_3d(const Reconstruction& mesh) {
-  std::vector<Incidence> incidences;
-  incidences.reserve(mesh.faces.size() * 3);
+struct Edges3D {
+  std::vector<Pair> junction;  // the junction edges as vertex pairs (a < b)
+  std::vector<std::array<std::uint32_t, 3>> across;  // see InterfaceMesh::face_across
+};
+
+Edges3D edges_3d(const Reconstruction& mesh) {
+  // Sorted by (key_a, key_b, face): a counting sort by key_a keeps the faces ascending, then each
+  // vertex's few incidences are sorted by key_b.
+  std::vector<std::uint32_t> start(mesh.points.size() + 1, 0);
+  for (const Face& face : mesh.faces)
+    for (int k = 0; k < 3; ++k) ++start[std::min(face.vertex[k], face.vertex[(k + 1) % 3]) + 1];
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) start[v + 1] += start[v];
+  std::vector<Incidence> incidences(mesh.faces.size() * 3);
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
   for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % 3];
-      incidences.push_back({std::min(a, b), std::max(a, b), f});
+      incidences[cursor[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, std::uint8_t(k)};
     }
-  std::sort(incidences.begin(), incidences.end(), [](const Incidence& x, const Incidence& y) {
-    return std::tie(x.key_a, x.key_b, x.face) < std::tie(y.key_a, y.key_b, y.face);
-  });
-  std::vector<Pair> edges;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    std::sort(incidences.begin() + start[v], incidences.begin() + start[v + 1],
+              [](const Incidence& x, const Incidence& y) {
+                return std::tie(x.key_b, x.face) < std::tie(y.key_b, y.face);
+              });
+  Edges3D edges;
+  edges.across.assign(mesh.faces.size(), {no_face, no_face, no_face});
   for (std::size_t i = 0; i < incidences.size();) {
     std::size_t j = i;
     while (j < incidences.size() && incidences[j].key_a == incidences[i].key_a &&
            incidences[j].key_b == incidences[i].key_b)
       ++j;
+    if (j - i == 2) {
+      const Incidence &x = incidences[i], &y = incidences[i + 1];
+      edges.across[x.face][x.edge] = y.face;
+      edges.across[y.face][y.edge] = x.face;
+    }
     const bool regular = j - i == 2 && material_pair(mesh.faces[incidences[i].face]) ==
                                            material_pair(mesh.faces[incidences[i + 1].face]);
-    if (!regular) edges.emplace_back(incidences[i].key_a, incidences[i].key_b);
+    if (!regular) edges.junction.emplace_back(incidences[i].key_a, incidences[i].key_b);
     i = j;
   }
   return edges;
@@ -139,11 +159,13 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
   std::vector<char> junction(count, 0);
   std::vector<Pair> along_junctions;
   if (mesh.dimension == 3) {
-    for (const auto& [a, b] : junction_edges_3d(mesh)) {
+    Edges3D edges = edges_3d(mesh);
+    for (const auto& [a, b] : edges.junction) {
       junction[a] = junction[b] = 1;
       along_junctions.emplace_back(a, b);
       along_junctions.emplace_back(b, a);
     }
+    result.face_across = std::move(edges.across);
   } else {
     junction = junction_flags_2d(mesh, result.vertex_faces);
   }

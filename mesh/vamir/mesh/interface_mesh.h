@@ -3,6 +3,7 @@
 // incidence information"): an indexed face set in the manner of LosTopos, so non-manifold
 // junction edges where three or more faces meet are allowed, with per-vertex incident faces,
 // 1-ring neighbours, smoothing neighbours and domain-boundary constraints.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,6 +23,9 @@ struct IndexLists {
   }
   std::size_t size() const { return offsets.size() - 1; }
 };
+
+/// Marks a missing face in InterfaceMesh::face_across.
+inline constexpr std::uint32_t no_face = ~std::uint32_t(0);
 
 /// How a vertex may move (section 5 with the domain boundary held in place).
 enum class VertexRole : std::uint8_t {
@@ -48,6 +52,9 @@ struct InterfaceMesh {
   /// Bit a set: the vertex lies on a domain-boundary plane perpendicular to axis a, so its
   /// coordinate a never changes (z is held in 2D). All three bits: a fixed corner.
   std::vector<std::uint8_t> held_axes;
+  /// 3D: per face and edge k (from vertex k to vertex k + 1), the other face on that edge when
+  /// exactly two faces share it, else no_face. Empty in 2D.
+  std::vector<std::array<std::uint32_t, 3>> face_across;
 };
 
 /// The face's vertices: 3 for a triangle, 2 for a segment.
