@@ -41,6 +41,7 @@ vamir_test(clip_test vamir_geometry)
 vamir_test(score_test vamir_geometry)
 vamir_test(baselines_test vamir::mesh)
 vamir_test(pipeline_test vamir::mesh vamir_cases)
+vamir_test(explicit_volumes_test vamir::mesh vamir_cases)
 
 # End-to-end tests of the command line, in Debian's Python.
 add_test(NAME cli_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py $<TARGET_FILE:vamir>)

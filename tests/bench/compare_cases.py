@@ -21,7 +21,8 @@ def run_case(vamir, outdir, case):
     result = os.path.join(outdir, case + ".json")
     if os.path.exists(result):
         return
-    fractions = os.path.join(outdir, case + ".vti")
+    # .vtr holds the rectilinear grids (heightfield) as well as the uniform ones.
+    fractions = os.path.join(outdir, case + ".vtr")
     if not os.path.exists(fractions):
         subprocess.run([vamir, "generate", case, "-o", fractions], check=True)
     args = [vamir, "compare", fractions, "--json", "--plot", os.path.join(outdir, case + "-chart.png")]

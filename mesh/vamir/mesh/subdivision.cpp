@@ -104,8 +104,8 @@ int subdivide(Reconstruction& mesh, const SubdivisionOptions& options) {
         ++cursor;
       std::size_t end = cursor;
       bool free = true;
-      while (end < incidence.size() && incidence[end].a == a && incidence[end].b == b)
-        free = free && !touched[incidence[end++].face];
+      for (; end < incidence.size() && incidence[end].a == a && incidence[end].b == b; ++end)
+        if (touched[incidence[end].face]) free = false;
       if (!free || end == cursor) continue;
       const auto m = std::uint32_t(mesh.points.size());
       mesh.points.push_back(0.5 * (mesh.points[a] + mesh.points[b]));

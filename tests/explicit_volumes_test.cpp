@@ -1,0 +1,66 @@
+// The explicit strategy's incremental volumes (paper section 5: the swept triangles/tetrahedra
+// clipped against the cells they touch) against the metric's exact volumes of the mesh itself, on
+// every generated case, through sweeps, coarsening and subdivision.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "vamir/cases.h"
+#include "vamir/mesh/active_interface.h"
+#include "vamir/mesh/seed_mesh.h"
+#include "vamir/score.h"
+#include "vamir/seed.h"
+
+namespace vamir {
+namespace {
+
+struct VolumeCase {
+  std::string name;
+  int resolution;
+};
+
+// max over cells and materials of |kept - exact| / cell volume.
+double largest_volume_difference(const Problem& problem, const mesh::ActiveInterface& interface) {
+  const RegionVolumes exact = region_volumes(problem.grid, interface.mesh());
+  const RegionVolumes kept = interface.volumes();
+  double worst = 0;
+  for (CellIndex c = 0; c < problem.grid.cell_count(); ++c) {
+    const double v = problem.grid.cell_volume(c);
+    for (MaterialId m = 0; m < problem.material_count(); ++m)
+      worst = std::max(worst, std::abs(exact.of(c, m) - kept.of(c, m)) / v);
+  }
+  return worst;
+}
+
+class ExplicitVolumes : public testing::TestWithParam<VolumeCase> {};
+
+TEST_P(ExplicitVolumes, BookkeepingEqualsTheMetric) {
+  const Problem problem = generate_case(GetParam().name, {.resolution = GetParam().resolution});
+  mesh::ActiveInterface interface(problem, seed_mesh(seed(problem)));
+  EXPECT_LT(largest_volume_difference(problem, interface), 1e-9) << "seed mesh";
+  for (int i = 0; i < 3; ++i) interface.sweep(0.5, 0.75);
+  interface.coarsen();
+  interface.subdivide();
+  for (int i = 0; i < 3; ++i) interface.sweep(0.5, 0.75);
+  EXPECT_LT(largest_volume_difference(problem, interface), 1e-9);
+  const Score s = score(problem, interface.mesh());
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(s.partition_defect, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCase, ExplicitVolumes,
+                         testing::Values(VolumeCase{"sphere-box", 10}, VolumeCase{"spheres", 10},
+                                         VolumeCase{"letter-a", 20}, VolumeCase{"junction", 20},
+                                         VolumeCase{"heightfield", 16}, VolumeCase{"swirler", 12},
+                                         VolumeCase{"bubble", 10}, VolumeCase{"voronoi", 8}),
+                         [](const auto& info) {
+                           std::string name = info.param.name;
+                           for (char& ch : name)
+                             if (ch == '-') ch = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace vamir
