@@ -7,6 +7,9 @@
 #include <tuple>
 #include <utility>
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include "vamir/error.h"
 
 namespace vamir::mesh {
@@ -31,6 +34,57 @@ IndexLists lists_from_pairs(std::size_t count, const std::vector<Pair>& pairs) {
     lists.items.insert(lists.items.end(), first, std::unique(first, last));
     lists.offsets[i + 1] = std::uint32_t(lists.items.size());
   }
+  return lists;
+}
+
+// Each vertex's incident faces, ascending, by a counting sort in face order (a vertex named
+// twice by one face lists it once).
+IndexLists incident_faces(const Reconstruction& mesh) {
+  const int n = face_vertex_count(mesh.dimension);
+  const auto repeated = [&](const Face& face, int k) {
+    for (int j = 0; j < k; ++j)
+      if (face.vertex[j] == face.vertex[k]) return true;
+    return false;
+  };
+  IndexLists lists;
+  lists.offsets.assign(mesh.points.size() + 1, 0);
+  for (const Face& face : mesh.faces)
+    for (int k = 0; k < n; ++k)
+      if (!repeated(face, k)) ++lists.offsets[face.vertex[k] + 1];
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) lists.offsets[v + 1] += lists.offsets[v];
+  lists.items.resize(lists.offsets.back());
+  std::vector<std::uint32_t> cursor(lists.offsets.begin(), lists.offsets.end() - 1);
+  for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
+    for (int k = 0; k < n; ++k)
+      if (!repeated(mesh.faces[f], k)) lists.items[cursor[mesh.faces[f].vertex[k]]++] = f;
+  return lists;
+}
+
+// Lists whose list v holds the items `gather(v, out)` appends, sorted, duplicates dropped; the
+// vertices are processed in parallel (gather runs twice per vertex: to size, then to fill).
+template <class Gather>
+IndexLists lists_per_vertex(std::size_t count, const Gather& gather) {
+  const auto collect = [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
+    out.clear();
+    gather(v, out);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  };
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> buffers;
+  IndexLists lists;
+  lists.offsets.assign(count + 1, 0);
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t v) {
+    auto& out = buffers.local();
+    collect(std::uint32_t(v), out);
+    lists.offsets[v + 1] = std::uint32_t(out.size());
+  });
+  for (std::size_t v = 0; v < count; ++v) lists.offsets[v + 1] += lists.offsets[v];
+  lists.items.resize(lists.offsets.back());
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t v) {
+    auto& out = buffers.local();
+    collect(std::uint32_t(v), out);
+    std::copy(out.begin(), out.end(), lists.items.begin() + lists.offsets[v]);
+  });
   return lists;
 }
 
@@ -92,11 +146,12 @@ Edges3D edges_3d(const Reconstruction& mesh) {
       const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % 3];
       incidences[cursor[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, std::uint8_t(k)};
     }
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  tbb::parallel_for(std::size_t(0), mesh.points.size(), [&](std::size_t v) {
     std::sort(incidences.begin() + start[v], incidences.begin() + start[v + 1],
               [](const Incidence& x, const Incidence& y) {
                 return std::tie(x.key_b, x.face) < std::tie(y.key_b, y.face);
               });
+  });
   Edges3D edges;
   edges.across.assign(mesh.faces.size(), {no_face, no_face, no_face});
   for (std::size_t i = 0; i < incidences.size();) {
@@ -139,22 +194,18 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
   InterfaceMesh result;
   result.dimension = mesh.dimension;
 
-  std::vector<Pair> incident, adjacent;
-  incident.reserve(mesh.faces.size() * n);
-  adjacent.reserve(mesh.faces.size() * n * 2);
-  for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
-    for (int k = 0; k < n; ++k) {
-      const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % n];
-      incident.emplace_back(a, f);
-      adjacent.emplace_back(a, b);
-      adjacent.emplace_back(b, a);
-    }
-  result.vertex_faces = lists_from_pairs(count, incident);
-  result.neighbours = lists_from_pairs(count, adjacent);
+  result.vertex_faces = incident_faces(mesh);
+  const IndexLists& vertex_faces = result.vertex_faces;
+  result.neighbours = lists_per_vertex(count, [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
+    for (const std::uint32_t f : vertex_faces[v])
+      for (int k = 0; k < n; ++k)
+        if (mesh.faces[f].vertex[k] != v) out.push_back(mesh.faces[f].vertex[k]);
+  });
 
   result.held_axes.resize(count);
-  for (std::size_t v = 0; v < count; ++v)
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t v) {
     result.held_axes[v] = held_axes_of(mesh.points[v], domain, mesh.dimension);
+  });
 
   std::vector<char> junction(count, 0);
   std::vector<Pair> along_junctions;
@@ -167,29 +218,27 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
     }
     result.face_across = std::move(edges.across);
   } else {
-    junction = junction_flags_2d(mesh, result.vertex_faces);
+    junction = junction_flags_2d(mesh, vertex_faces);
   }
   const IndexLists junction_neighbours = lists_from_pairs(count, along_junctions);
 
   result.role.resize(count);
-  std::vector<Pair> smoothing;
-  for (std::uint32_t v = 0; v < count; ++v) {
-    const auto faces = result.vertex_faces[v];
-    if (lies_in_one_boundary_plane(mesh, faces, domain))
+  tbb::parallel_for(std::size_t(0), count, [&](std::size_t v) {
+    if (lies_in_one_boundary_plane(mesh, vertex_faces[v], domain))
       result.role[v] = VertexRole::boundary_patch;
     else
       result.role[v] = junction[v] ? VertexRole::junction : VertexRole::interface;
+  });
+  result.smoothing = lists_per_vertex(count, [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
     const bool along_curve = mesh.dimension == 3 && junction[v];
-    const auto candidates = along_curve ? junction_neighbours[v] : result.neighbours[v];
-    for (const std::uint32_t u : candidates) {
+    for (const std::uint32_t u : along_curve ? junction_neighbours[v] : result.neighbours[v]) {
       bool on_same_planes = true;
       for (int a = 0; a < mesh.dimension; ++a)
         if (result.held_axes[v] & (1u << a))
           on_same_planes = on_same_planes && mesh.points[u][a] == mesh.points[v][a];
-      if (on_same_planes) smoothing.emplace_back(v, u);
+      if (on_same_planes) out.push_back(u);
     }
-  }
-  result.smoothing = lists_from_pairs(count, smoothing);
+  });
   return result;
 }
 
