@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/parallel_for.h>
+
 #include "vamir/mesh/interface_mesh.h"
 
 namespace vamir::mesh {
@@ -32,9 +34,7 @@ void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
   const int n = face_vertex_count(mesh.dimension);
   std::vector<Entry> unsorted(faces.size());
   std::vector<std::uint32_t> bin(faces.size());
-  reach_ = Vec3{};
-  offsets_.assign(std::size_t(index(0, 0, bins_[2])) + 1, 0);
-  for (std::size_t i = 0; i < faces.size(); ++i) {
+  tbb::parallel_for(std::size_t(0), faces.size(), [&](std::size_t i) {
     const Face& face = mesh.faces[faces[i]];
     Vec3 lo = mesh.points[face.vertex[0]], hi = lo;
     for (int k = 1; k < n; ++k) {
@@ -44,9 +44,14 @@ void FaceHash::build_from(const Reconstruction& mesh, Vec3 margin,
     lo -= margin;
     hi += margin;
     const Vec3 centre = 0.5 * (lo + hi);
-    for (int a = 0; a < 3; ++a) reach_[a] = std::max(reach_[a], 0.5 * (hi[a] - lo[a]));
     unsorted[i] = {{lo, hi}, faces[i]};
     bin[i] = std::uint32_t(index(bin_of(0, centre.x), bin_of(1, centre.y), bin_of(2, centre.z)));
+  });
+  reach_ = Vec3{};
+  offsets_.assign(std::size_t(index(0, 0, bins_[2])) + 1, 0);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    const Box& b = unsorted[i].box;
+    for (int a = 0; a < 3; ++a) reach_[a] = std::max(reach_[a], 0.5 * (b.hi[a] - b.lo[a]));
     ++offsets_[bin[i] + 1];
   }
   // A counting sort by bin that keeps the order of the faces within a bin.
