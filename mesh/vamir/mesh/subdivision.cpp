@@ -55,15 +55,20 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_to_split(
   return edges;
 }
 
-// The faces holding each edge, for the edges of one pass.
-std::vector<EdgeFace> edge_faces(const Reconstruction& mesh) {
+// The faces holding each of `edges` (sorted), sorted by edge, then face. Only the few edges of a
+// pass are sorted, not every edge of the mesh.
+std::vector<EdgeFace> edge_faces(const Reconstruction& mesh,
+                                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
   const int n = mesh.dimension == 3 ? 3 : 2;
+  std::vector<char> starts_an_edge(mesh.points.size(), 0);
+  for (const auto& e : edges) starts_an_edge[e.first] = 1;
   std::vector<EdgeFace> result;
-  result.reserve(mesh.faces.size() * n);
   for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
     for (int k = 0; k < (n == 3 ? 3 : 1); ++k) {
       const std::uint32_t a = mesh.faces[f].vertex[k], b = mesh.faces[f].vertex[(k + 1) % n];
-      result.push_back({std::min(a, b), std::max(a, b), f});
+      const std::pair<std::uint32_t, std::uint32_t> e{std::min(a, b), std::max(a, b)};
+      if (starts_an_edge[e.first] && std::binary_search(edges.begin(), edges.end(), e))
+        result.push_back({e.first, e.second, f});
     }
   std::sort(result.begin(), result.end(), [](const EdgeFace& x, const EdgeFace& y) {
     return std::tie(x.a, x.b, x.face) < std::tie(y.a, y.b, y.face);
@@ -95,7 +100,7 @@ int subdivide(Reconstruction& mesh, const SubdivisionOptions& options) {
   for (int pass = 0; pass < max_passes; ++pass) {
     const auto edges = edges_to_split(mesh, options);
     if (edges.empty()) break;
-    const auto incidence = edge_faces(mesh);
+    const auto incidence = edge_faces(mesh, edges);
     std::vector<char> touched(mesh.faces.size(), 0);
     std::size_t cursor = 0;
     for (const auto& [a, b] : edges) {
