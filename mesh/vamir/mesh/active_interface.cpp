@@ -858,7 +858,9 @@ void check_options(const Problem& problem, const Reconstruction& mesh, const Act
   require(std::isfinite(o.alpha) && o.alpha >= 0, "alpha must be a finite number >= 0");
   require(std::isfinite(o.beta) && o.beta >= 0, "beta must be a finite number >= 0");
   require(o.tau > 0, "tau must be > 0");
-  require(std::isfinite(o.tolerance) && o.tolerance >= 0, "the tolerance must be >= 0");
+  require(std::isfinite(o.tolerance) && o.tolerance >= 0 && std::isfinite(o.tolerance_2d) &&
+              o.tolerance_2d >= 0,
+          "the tolerances must be >= 0");
   require(o.max_sweeps >= 0, "max_sweeps must be >= 0");
   require(o.stall_sweeps >= 1, "stall_sweeps must be >= 1");
   require(o.anneal_factor > 0 && o.anneal_factor < 1, "anneal_factor must be in (0, 1)");
@@ -910,7 +912,8 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
   double best = interface.error();
   int stalled = 0, anneals = 0;
   const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
-  while (interface.sweeps() < options.max_sweeps && best > options.tolerance) {
+  const double tolerance = problem.grid.dimension == 3 ? options.tolerance : options.tolerance_2d;
+  while (interface.sweeps() < options.max_sweeps && best > tolerance) {
     if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
     const SweepStatistics s = interface.sweep(alpha, beta);
     result.attempted += s.attempted;
@@ -918,7 +921,7 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
     const double e = interface.error();
     result.trace.push_back({interface.sweeps(), e});
     if (observer) observer(result.trace.back());
-    if (e <= options.tolerance) break;
+    if (e <= tolerance) break;
     if (e < best * (1 - options.stall_improvement)) {
       best = e;
       stalled = 0;

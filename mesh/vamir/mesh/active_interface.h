@@ -78,7 +78,13 @@ struct ActiveInterfaceOptions {
   /// triangle area (3D, in cell widths squared) before it is split; the cell width is the mean
   /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision.
   double tau = 0.5;
-  double tolerance = 1e-5;      ///< stop when the bookkeeping E is at most this (fraction units)
+  /// Stop when the bookkeeping E is at most this (fraction units), 3D. 1e-4 (0.01%) is 50 times
+  /// below the 0.5% the paper's 3D cases are held to; on spheres 64^3 it is reached in about half
+  /// the sweeps the stall rule below would run, with E falling by only 1-2% per sweep by then.
+  double tolerance = 1e-4;
+  /// The same in 2D, where a whole run takes a fraction of a second and the paper's junction
+  /// (0.0043%) needs E well below 1e-4: in practice 2D runs end by the stall rule.
+  double tolerance_2d = 1e-5;
   int max_sweeps = 400;         ///< cap on sweeps (a sweep: one update attempt per vertex)
   std::uint64_t random_seed = 1;
   /// Annealing (section 5: alpha and beta "decreased at a rate relative to the change in
@@ -87,19 +93,24 @@ struct ActiveInterfaceOptions {
   /// alpha proportional to beta; here alpha falls faster, because Laplacian smoothing shrinks
   /// curved interfaces and a fixed beta / alpha leaves a residual error proportional to alpha /
   /// beta times the curvature, whereas the interface is already smooth when the error stalls.
-  int stall_sweeps = 8;
+  /// beta falls only gently: on a two-material sheet the volume force has no random part to
+  /// settle, and a weak beta is what made the last hundred sweeps of a run crawl (spheres 32^3:
+  /// E 1e-4 after about 70 sweeps with 0.95, 180 with 0.6).
+  int stall_sweeps = 4;
   double stall_improvement = 0.05;
-  double anneal_factor = 0.6;
+  double anneal_factor = 0.95;
   double alpha_anneal_factor = 0.25;
-  int max_anneals = 8;          ///< stop (converged) after this many reductions
+  int max_anneals = 5;          ///< stop (converged) after this many reductions
   int subdivision_interval = 10;  ///< sweeps between subdivision (and coarsening) passes
   /// Coarsening, the opposite of subdivision (the seed mesh is at subcell resolution, far finer
   /// than the interface needs; the paper only subdivides): after coarsen_after sweeps, and then
   /// with every subdivision pass, edges shorter than this many mean cell widths are collapsed
   /// where that keeps the topology, junctions and faces valid. 0: never. Applied in 3D only:
   /// 2D meshes are small, and keeping them fine keeps thin features and sharp corners.
+  /// coarsen_after = 0 coarsens the blocky seed itself, mostly its flat parts (collapses there
+  /// change no geometry), so that the first sweeps run on about a third of its vertices.
   double coarsening = 0.25;
-  int coarsen_after = 5;
+  int coarsen_after = 0;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
 };
@@ -150,8 +161,9 @@ struct ActiveInterfaceResult {
   std::int64_t attempted = 0, accepted = 0;
 };
 
-/// Evolves `seed_mesh` until the bookkeeping E reaches options.tolerance, the weights have been
-/// annealed max_anneals times, or max_sweeps sweeps have run; `observer` gets each sweep's E.
+/// Evolves `seed_mesh` until the bookkeeping E reaches options.tolerance (2D: tolerance_2d), the
+/// weights have been annealed max_anneals times, or max_sweeps sweeps have run; `observer` gets
+/// each sweep's E.
 ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
                                               const ActiveInterfaceOptions& options = {},
                                               const Observer& observer = {});

@@ -22,7 +22,7 @@ ActiveInterfaceOptions explicit_options(const EvolutionParameters& parameters) {
   if (parameters.alpha && !parameters.beta) o.beta = ratio * o.alpha;
   if (parameters.beta && !parameters.alpha) o.alpha = o.beta / ratio;
   if (parameters.tau) o.tau = *parameters.tau;
-  if (parameters.tolerance) o.tolerance = *parameters.tolerance;
+  if (parameters.tolerance) o.tolerance = o.tolerance_2d = *parameters.tolerance;
   if (parameters.max_sweeps) o.max_sweeps = *parameters.max_sweeps;
   o.random_seed = parameters.random_seed;
   if (!(o.alpha >= 0) || !(o.beta >= 0)) throw UsageError("alpha and beta must be >= 0.");
@@ -58,6 +58,7 @@ ParameterList ExplicitStrategy::parameters() const {
           {"beta", o.beta},
           {"tau", o.tau},
           {"tolerance", o.tolerance},
+          {"tolerance_2d", o.tolerance_2d},
           {"max_sweeps", o.max_sweeps},
           {"random_seed", double(o.random_seed)},
           {"stall_sweeps", o.stall_sweeps},
