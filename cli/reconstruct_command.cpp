@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -62,8 +63,8 @@ class Stopwatch {
 };
 
 std::string lower_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty()) ext.erase(0, 1);  // the dot
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
@@ -72,8 +73,40 @@ std::string lower_extension(const std::string& path) {
 void check_output_format(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != "vtk" && ext != "vtp" && ext != "ply" && ext != "obj" && ext != "png")
-    throw UsageError("-o " + path + ": unknown output format '." + ext +
-                     "' (known: .vtk, .vtp, .ply, .obj, .png).");
+    throw UsageError("-o " + path + ": " +
+                     (ext.empty() ? "no extension to name the format" : "unknown output format '." + ext + "'") +
+                     " (known: .vtk, .vtp, .ply, .obj, .png)");
+}
+
+// An output path whose directory is missing fails before the run, not after minutes of it.
+void check_output_directory(const std::string& option, const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw UsageError(option + " " + path + ": the directory " + parent.string() + " does not exist");
+  if (std::filesystem::is_directory(path))
+    throw UsageError(option + " " + path + ": is a directory, not a file name");
+}
+
+void check_outputs(const ReconstructArguments& args) {
+  check_output_format(args.output);
+  check_output_directory("-o", args.output);
+  if (!args.report.empty()) check_output_directory("--report", args.report);
+  if (!args.trace.empty()) check_output_directory("--trace", args.trace);
+  if (!args.save_levelsets.empty()) {
+    if (args.strategy != "levelset") throw UsageError("--save-levelsets needs --strategy levelset");
+    if (lower_extension(args.save_levelsets) != "vdb")
+      throw UsageError("--save-levelsets " + args.save_levelsets + ": level sets are written as .vdb");
+    check_output_directory("--save-levelsets", args.save_levelsets);
+  }
+  if (!args.split_directory.empty()) {
+    region_format_from_name(args.split_format);
+    if (std::filesystem::exists(args.split_directory) &&
+        !std::filesystem::is_directory(args.split_directory))
+      throw UsageError("--split-regions " + args.split_directory + ": exists and is not a directory");
+  }
+  const std::string ext = lower_extension(args.output);
+  if (!args.fields.empty() && (ext == "obj" || ext == "png"))
+    throw UsageError("--fields needs a mesh format that carries point data (.vtk, .vtp, .ply)");
 }
 
 // A progress line on stderr, only when stderr is a terminal.
@@ -139,12 +172,7 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   if (cmd.count("--tau")) args.parameters.tau = args.tau;
   if (cmd.count("--tolerance")) args.parameters.tolerance = args.tolerance;
   if (cmd.count("--max-sweeps")) args.parameters.max_sweeps = args.max_sweeps;
-  check_output_format(args.output);
-  if (!args.save_levelsets.empty() && args.strategy != "levelset")
-    throw UsageError("--save-levelsets needs --strategy levelset");
-  if (!args.fields.empty() && (lower_extension(args.output) == "obj" || lower_extension(args.output) == "png"))
-    throw UsageError("--fields needs a mesh format that carries point data (.vtk, .vtp, .ply)");
-  if (!args.split_directory.empty()) region_format_from_name(args.split_format);
+  check_outputs(args);
   const StrategyRegistry registry = strategy_registry({.save_levelsets = args.save_levelsets});
   const std::unique_ptr<Strategy> strategy = registry.create(args.strategy, args.parameters);
 
@@ -182,12 +210,13 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   const double seed_angle = mean_normal_angle(seed_mesh(labels));
   seconds["score"] = clock.lap();
 
-  write_mesh(problem, result.reconstruction, s, args);
+  // The region surfaces first: a region that cannot be split fails before any file is written.
   if (!args.split_directory.empty()) {
     SplitOptions split;
     split.format = region_format_from_name(args.split_format);
     split_regions(result.reconstruction, args.split_directory, split);
   }
+  write_mesh(problem, result.reconstruction, s, args);
   if (!args.trace.empty()) write_trace(result.trace, args.trace);
   seconds["write"] = clock.lap();
 

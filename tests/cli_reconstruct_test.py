@@ -180,21 +180,29 @@ class Reconstruct(Temp):
             expected = 2 * min(max(x, lo), hi) + 3 * min(max(y, lo), hi)
             self.assertAlmostEqual(values.GetValue(p), expected, delta=1e-12)
 
-    def test_split_regions_score_back_to_the_same_numbers(self):
-        case = self.generate("sphere-box", "--res", 10)
-        regions = self.path("regions")
-        r = run("reconstruct", case, "-o", self.path("sb.vtp"), "--report", self.path("sb.json"),
-                "--max-sweeps", 30, "--split-regions", regions)
+    def split_and_score_back(self, case, materials, *extra):
+        regions = self.path("regions-" + case)
+        fractions = self.generate(case, *extra)
+        r = run("reconstruct", fractions, "-o", self.path(case + ".vtp"), "--report",
+                self.path(case + ".json"), "--split-regions", regions)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertEqual(sorted(os.listdir(regions)), ["box.ply", "empty.ply", "sphere.ply"])
-        report = load_json(self.path("sb.json"))
-        args = [f"--region={m}={os.path.join(regions, m + '.ply')}" for m in ("empty", "box", "sphere")]
-        s = run("score", case, *args, "--json")
+        self.assertEqual(sorted(os.listdir(regions)), sorted(m + ".ply" for m in materials))
+        report = load_json(self.path(case + ".json"))
+        args = [f"--region={m}={os.path.join(regions, m + '.ply')}" for m in materials]
+        s = run("score", fractions, *args, "--json")
         self.assertEqual(s.returncode, 0, s.stderr)
         back = json.loads(s.stdout)
         for key in ("e_mixed", "e_max", "e_all"):
             self.assertAlmostEqual(back[key], report[key], delta=1e-13)
         self.assertEqual(back["open_edges"], 0)
+
+    def test_split_regions_score_back_to_the_same_numbers(self):
+        self.split_and_score_back("sphere-box", ["empty", "box", "sphere"], "--res", 10)
+
+    def test_split_regions_where_thin_parts_pinch(self):
+        # The swirler's blades meet the other burner parts along edges only, and the evolution
+        # folds faces about some of those edges: every region must still split closed.
+        self.split_and_score_back("swirler", ["gas", "burner"], "--res", 16)
 
     def test_usage_errors_write_nothing(self):
         case = self.generate("junction")
@@ -209,7 +217,15 @@ class Reconstruct(Temp):
                                 "magic", "explicit", "levelset")
         self.assert_usage_error(run("reconstruct", case, "-o", self.path("f.vtp"), "--spacing", 0.1),
                                 "--spacing")
-        self.assert_no_outputs("a.vtp", "a.vdb", "b.vtp", "c.vtp", "regions", "d.stl", "e.vtp", "f.vtp")
+        self.assert_usage_error(run("reconstruct", case, "-o", self.path("g.vtp"), "--report",
+                                    self.path("missing/g.json")), "missing")
+        self.assert_usage_error(run("reconstruct", case, "-o", self.path("h.vtp"), "--trace",
+                                    self.path("missing/h.csv")), "missing")
+        self.assert_usage_error(run("reconstruct", case, "-o", self.path("i.vtp"), "--strategy", "levelset",
+                                    "--save-levelsets", self.path("i.vti")), ".vdb")
+        self.assert_usage_error(run("reconstruct", case, "-o", self.path("j")), "extension")
+        self.assert_no_outputs("a.vtp", "a.vdb", "b.vtp", "c.vtp", "regions", "d.stl", "e.vtp", "f.vtp",
+                               "g.vtp", "h.vtp", "i.vtp", "i.vti", "j")
 
     def test_bad_input_exit_1_without_output(self):
         bad = self.path("bad.vtk")

@@ -125,27 +125,31 @@ struct Pairing {
 };
 
 // Pairs the sides around one place where the region touches itself: sorted by angle, each
-// forward side bounds a wedge of the region together with the next side, which must run the
-// other way. An inconsistent cycle is left unpaired (open).
+// forward side bounds a wedge of the region together with the next side, which runs the other
+// way. Where an evolved mesh has folded faces past each other about the edge (a sliver overlap
+// the metric's volumes do not see), the angles no longer alternate; each forward side then pairs
+// with the next unpaired reverse side in angle order, which still closes every wedge. A group
+// with unequal numbers of forward and reverse sides is left unpaired (open).
 void pair_junction(const Boundary& b, const std::vector<Vec3>& points,
                    std::vector<std::int64_t> sides, Pairing& p) {
   std::vector<std::pair<double, std::int64_t>> around;
   for (std::int64_t s : sides) around.push_back({side_angle(b, points, s), s});
   std::sort(around.begin(), around.end());
   const std::size_t n = around.size();
-  std::size_t start = 0;
-  while (start < n && !opens_forward(b, around[start].second)) ++start;
-  if (start == n) return;
+  std::size_t forward_count = 0;
+  for (const auto& [angle, s] : around) forward_count += opens_forward(b, s) ? 1 : 0;
+  if (2 * forward_count != n) return;
+  std::vector<char> paired(n, 0);
   std::vector<std::int64_t> forward;
-  for (std::size_t i = 0; i < n; i += 2) {
-    const std::int64_t f = around[(start + i) % n].second, g = around[(start + i + 1) % n].second;
-    if (!opens_forward(b, f) || opens_forward(b, g)) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t f = around[i].second;
+    if (!opens_forward(b, f)) continue;
+    std::size_t k = (i + 1) % n;
+    while (opens_forward(b, around[k].second) || paired[k]) k = (k + 1) % n;
+    paired[k] = 1;
+    p.partner[f] = around[k].second;
+    p.partner[around[k].second] = f;
     forward.push_back(f);
-  }
-  for (std::size_t i = 0; i < n; i += 2) {
-    const std::int64_t f = around[(start + i) % n].second, g = around[(start + i + 1) % n].second;
-    p.partner[f] = g;
-    p.partner[g] = f;
   }
   p.junctions.push_back(std::move(forward));
 }

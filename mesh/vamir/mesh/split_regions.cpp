@@ -66,12 +66,13 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
         {m,
          (std::filesystem::path(directory) / (name + "." + extension(options.format))).string()});
   }
+  // Every surface first: a region that is not closed fails the call before the directory or any
+  // file is made.
+  std::vector<SurfaceMesh> surfaces;
+  for (const RegionFile& f : files) surfaces.push_back(region_surface(reconstruction, f.material));
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) throw InputError(directory + ": cannot create the directory (" + ec.message() + ")");
-  // Every surface first: a region that is not closed fails the call before any file is written.
-  std::vector<SurfaceMesh> surfaces;
-  for (const RegionFile& f : files) surfaces.push_back(region_surface(reconstruction, f.material));
   SurfaceWriteOptions write;
   write.encoding = options.encoding;
   for (std::size_t i = 0; i < files.size(); ++i)
