@@ -7,6 +7,7 @@
 #include "input.h"
 #include "report.h"
 #include "vamir/error.h"
+#include "vamir/mesh/region_surfaces.h"
 #include "vamir/reconstruction_io.h"
 #include "vamir/score.h"
 
@@ -37,16 +38,45 @@ MaterialId material_by_name_or_id(const Problem& problem, const std::string& key
 
 Reconstruction regions_reconstruction(const Problem& problem, const std::vector<std::string>& regions) {
   std::vector<Reconstruction> parts;
+  std::vector<char> given(problem.material_count(), 0);
   for (const auto& region : regions) {
     const auto eq = region.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == region.size())
       throw UsageError("--region expects MATERIAL=FILE, got '" + region + "'");
     const MaterialId m = material_by_name_or_id(problem, region.substr(0, eq));
-    parts.push_back(read_region(region.substr(eq + 1), m, problem.grid.dimension));
+    if (given[m]) throw UsageError("--region: material '" + problem.materials[m] + "' is given twice");
+    given[m] = 1;
+    const std::string path = region.substr(eq + 1);
+    Reconstruction part = read_region(path, m, problem.grid.dimension);
+    // An inward-oriented surface would subtract its volume from the cells: refuse it.
+    if (region_components(part, m).volume < 0)
+      throw InputError(path + ": the surface encloses a negative volume; its faces must be "
+                       "oriented outward (reverse them)");
+    parts.push_back(std::move(part));
   }
   Reconstruction merged = merge(std::move(parts));
   merged.materials = problem.materials;
   return merged;
+}
+
+// A mesh of another problem: the metric would score it by material number alone.
+void check_mesh_fits(const Problem& problem, const Reconstruction& r, const ScoreArguments& args) {
+  if (r.dimension != problem.grid.dimension)
+    throw InputError(args.mesh + ": a " + std::to_string(r.dimension) + "D mesh, but " +
+                     args.fractions + " is " + std::to_string(problem.grid.dimension) + "D");
+  for (const Face& f : r.faces)
+    for (const MaterialId m : {f.front, f.back})
+      if (m >= problem.material_count())
+        throw InputError(args.mesh + ": a face names material " + std::to_string(m) + ", but " +
+                         args.fractions + " has " + std::to_string(problem.material_count()) +
+                         " materials");
+  if (!r.materials.empty() && r.materials != problem.materials) {
+    std::string mesh_names, names;
+    for (const auto& n : r.materials) mesh_names += (mesh_names.empty() ? "" : ", ") + n;
+    for (const auto& n : problem.materials) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(args.mesh + ": its materials (" + mesh_names + ") are not those of " +
+                     args.fractions + " (" + names + ")");
+  }
 }
 
 void run_score(const ScoreArguments& args) {
@@ -55,6 +85,7 @@ void run_score(const ScoreArguments& args) {
   const Problem problem = read_problem(args.fractions, args.input);
   const Reconstruction reconstruction =
       args.mesh.empty() ? regions_reconstruction(problem, args.regions) : read_reconstruction(args.mesh);
+  if (!args.mesh.empty()) check_mesh_fits(problem, reconstruction, args);
   const Score s = score(problem, reconstruction);
   if (args.json) {
     std::cout << std::setw(2) << score_json(problem, s) << "\n";
@@ -74,10 +105,10 @@ void add_score_command(CLI::App& app) {
   cmd->add_option("FRACTIONS", args->fractions, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
   add_input_options(cmd, args->input);
   cmd->add_option("MESH", args->mesh,
-                  "Reconstruction file (.vtk/.vtp polydata with front_material/back_material)");
+                  "Reconstruction file (.vtk/.vtp/.ply/.obj with front and back materials)");
   cmd->add_option("--region", args->regions,
                   "MATERIAL=FILE: a closed, outward-oriented surface of one material (OBJ, OFF, STL, "
-                  "VTK polydata); repeat for each material");
+                  "PLY, VTK polydata); repeat for each material");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] { run_score(*args); });
 }

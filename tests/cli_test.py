@@ -214,6 +214,36 @@ class Score(unittest.TestCase):
             self.assertAlmostEqual(s["e_max"], max(errors), delta=1e-12)
             self.assertAlmostEqual(s["e_all"], sum(errors) / len(errors), delta=1e-12)
 
+    def test_inward_or_repeated_regions_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            case = os.path.join(tmp, "box.vtk")
+            write_box_case(case, 2, self.box)
+            write_regions(tmp, self.box)
+            inward = os.path.join(tmp, "inward.obj")
+            with open(inward, "w") as f:
+                f.write(box_obj(*self.box, inward=True))
+            r = run("score", case, "--region", "box=" + inward)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("inward.obj", r.stderr)
+            self.assertIn("outward", r.stderr)
+            box = os.path.join(tmp, "box.obj")
+            r = run("score", case, "--region", "box=" + box, "--region", "box=" + box)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("twice", r.stderr)
+
+    def test_mesh_of_another_problem_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            box = os.path.join(tmp, "box.vtk")
+            write_box_case(box, 2, self.box)
+            junction = os.path.join(tmp, "junction.vti")
+            self.assertEqual(run("generate", "junction", "-o", junction).returncode, 0)
+            mesh = os.path.join(tmp, "junction.vtp")
+            self.assertEqual(run("reconstruct", junction, "-o", mesh, "--max-sweeps", 2).returncode, 0)
+            r = run("score", box, mesh)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("junction.vtp", r.stderr)
+            self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+
     def test_unknown_region_material_exit_2(self):
         with tempfile.TemporaryDirectory() as tmp:
             write_box_case(os.path.join(tmp, "box.vtk"), 2, self.box)
