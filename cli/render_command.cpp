@@ -81,6 +81,12 @@ Problem frame_problem(const Reconstruction& r) {
 
 bool error_colour(const RenderArguments& args) { return args.color == "error"; }
 
+// The error colour map's range, so the picture can be read: red is the largest value drawn.
+void print_error_scale(const std::vector<double>& values) {
+  const double largest = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
+  std::cout << "colour scale: blue 0 to red " << 100 * largest << "% (the largest cell error)\n";
+}
+
 Image render_mesh_2d(const RenderArguments& args, const Reconstruction& r) {
   PictureOptions o;
   o.pixels_per_cell = args.pixels_per_cell;
@@ -97,6 +103,7 @@ Image render_mesh_2d(const RenderArguments& args, const Reconstruction& r) {
   if (!error_colour(args)) return render_2d(problem, r, o);
   const Score s = score(problem, r);
   o.coloring = PictureColoring::cell_error;
+  print_error_scale(s.cell_error);
   return render_2d(problem, r, o, &s.cell_error);
 }
 
@@ -111,10 +118,14 @@ Image render_mesh_3d(const RenderArguments& args, const ReconstructionFile& file
     const Problem problem = read_problem(args.fractions, args.input_options);
     const std::vector<double> values =
         face_cell_values(problem.grid, r, score(problem, r).cell_error);
+    print_error_scale(values);
     return render_3d(r, o, &values);
   }
   for (const DataArray& a : file.face_arrays)
-    if (a.name == "cell_error") return render_3d(r, o, &a.values);
+    if (a.name == "cell_error") {
+      print_error_scale(a.values);
+      return render_3d(r, o, &a.values);
+    }
   throw UsageError(args.input + " has no cell_error face array; give --fractions to score it");
 }
 

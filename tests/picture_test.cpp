@@ -255,15 +255,17 @@ TEST(Picture, CellErrorBlendsPseudocolorIntoMixedAndWrongCells) {
   o.error_max = 1;
   const Image image = render_2d(problem, square(), o, &error);
   EXPECT_EQ(error_color(0.5), (Rgb{0, 255, 0}));
-  expect_near(at(image, 1.75, 2.6), blend(material_color(1), error_color(0.5), 0.6));
-  expect_near(at(image, 3.5, 3.5), blend(material_color(0), error_color(0.25), 0.6));
-  EXPECT_EQ(at(image, 0.5, 0.5), material_color(0));
-  // A mixed cell with zero error is tinted blue.
-  expect_near(at(image, 2.25, 3.25), blend(material_color(1), error_color(0), 0.6));
+  // Cells in their error colour whatever their material; pure exact cells grey.
+  expect_near(at(image, 1.75, 2.6), error_color(0.5));
+  expect_near(at(image, 3.5, 3.5), error_color(0.25));
+  const Rgb grey{226, 226, 226};
+  EXPECT_EQ(at(image, 0.5, 0.5), grey);
+  // A mixed cell with zero error is blue.
+  expect_near(at(image, 2.25, 3.25), error_color(0));
 
   o.error_max = 0;  // the largest error, 0.5, maps to red
   const Image scaled = render_2d(problem, square(), o, &error);
-  expect_near(at(scaled, 1.75, 2.6), blend(material_color(1), Rgb{255, 0, 0}, 0.6));
+  expect_near(at(scaled, 1.75, 2.6), Rgb{255, 0, 0});
 }
 
 TEST(Picture, OpenRegionsShowDefects) {

@@ -22,7 +22,8 @@ static_assert(sizeof(Rgb) == 3, "Image::pixels is handed to libpng as packed RGB
 constexpr double grid_line_strength = 0.22;
 /// The share of the error colour in a highlighted cell's fill; the material colour keeps the rest,
 /// so regions stay distinguishable under the pseudocolor.
-constexpr double error_blend = 0.6;
+// Cells the error colouring leaves out (pure and exact): a grey outside the blue-to-red map.
+constexpr Rgb error_free_color{226, 226, 226};
 
 constexpr std::array<Rgb, 10> tableau10 = {{{78, 121, 167},
                                             {242, 142, 43},
@@ -417,7 +418,7 @@ class RowFiller {
       if (cell != cached) {
         cached = cell;
         Color tint;
-        color = style_.tint(cell, tint) ? mix(base, tint, error_blend) : base;
+        color = style_.tint(cell, tint) ? tint : color_of(error_free_color);
       }
       add(k / samples_, color);
     }

@@ -15,8 +15,9 @@ namespace vamir {
 /// How the regions are filled.
 enum class PictureColoring {
   materials,   ///< each material in its categorical colour (material_color)
-  cell_error,  ///< as `materials`, with the per-cell error colour (error_color) blended into cells
-               ///< that are mixed in the problem or whose error exceeds mixed_threshold
+  cell_error,  ///< every cell mixed in the problem or with an error above mixed_threshold in its
+               ///< error colour (error_color), the other cells light grey; materials are told
+               ///< apart by the interface lines alone, so no material colour reads as an error
 };
 
 /// Whether the faint lines along the grid's cell boundaries are drawn.
