@@ -190,7 +190,7 @@ void add_compare_command(CLI::App& app) {
       "2D problems: write one picture per method and compare.png, side by side, into this folder");
   cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
       ->capture_default_str();
-  cmd->add_option("--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
+  cmd->add_option("-D,--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--alpha", args->alpha,

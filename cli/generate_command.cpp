@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -69,9 +70,9 @@ void add_generate_command(CLI::App& app) {
       ->check(CLI::IsMember(case_names()));
   cmd->add_option("--res", args->options.resolution,
                   "Cells per axis (0: the case's default; heightfield scales x and y)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--materials", args->options.materials, "Number of materials for voronoi (0: default 8)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
   cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")->required();
   std::vector<std::string> formats;

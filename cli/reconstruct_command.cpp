@@ -107,6 +107,10 @@ void check_outputs(const ReconstructArguments& args) {
   const std::string ext = lower_extension(args.output);
   if (!args.fields.empty() && (ext == "obj" || ext == "png"))
     throw UsageError("--fields needs a mesh format that carries point data (.vtk, .vtp, .ply)");
+  for (std::size_t i = 0; i < args.fields.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (args.fields[i] == args.fields[j])
+        throw UsageError("--fields names '" + args.fields[i] + "' twice");
 }
 
 // A progress line on stderr, only when stderr is a terminal.
@@ -268,7 +272,7 @@ void add_reconstruct_command(CLI::App& app) {
                   "levelset: write the final level sets, one FloatGrid per material (.vdb)");
   cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
       ->capture_default_str();
-  cmd->add_option("--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
+  cmd->add_option("-D,--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--alpha", args->alpha, "Weight of the smoothing force (strategy default if unset)");
