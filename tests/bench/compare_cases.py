@@ -6,7 +6,10 @@
     tests/bench/compare_cases.py --tables OUTDIR [CASE ...]          # print from OUTDIR/*.json
 
 Each case's JSON is kept in OUTDIR/CASE.json, its chart in OUTDIR/CASE-chart.png and, for 2D
-cases, the pictures in OUTDIR/render-CASE/. A case whose JSON exists is not run again."""
+cases, the pictures in OUTDIR/render-CASE/. A case whose JSON exists is not run again. Rows of
+later runs of single strategies (`vamir compare CASE --strategies NAME --json > OUTDIR/CASE-NAME.json`,
+from the same Seed: same D and random seed) replace or join that case's rows by name."""
+import glob
 import json
 import math
 import os
@@ -32,6 +35,27 @@ def run_case(vamir, outdir, case):
     with open(result + ".tmp", "w") as f:
         f.write(text)
     os.replace(result + ".tmp", result)
+
+
+def load_case(outdir, case):
+    with open(os.path.join(outdir, case + ".json")) as f:
+        data = json.load(f)
+    rows = data["strategies"]
+    for row_file in sorted(glob.glob(os.path.join(outdir, case + "-*.json"))):
+        if os.path.getsize(row_file) == 0:
+            continue
+        with open(row_file) as f:
+            extra = json.load(f)
+        assert extra["seed"]["subdivisions"] == data["seed"]["subdivisions"], row_file
+        for row in extra["strategies"]:
+            names = [r["name"] for r in rows]
+            if row["name"] in names:
+                rows[names.index(row["name"])] = row
+            elif row["name"] == "levelset":
+                rows.insert(min(1, len(rows)), row)  # beside explicit, as `compare` orders them
+            else:
+                rows.append(row)
+    return data
 
 
 def percent(x):
@@ -85,8 +109,7 @@ def main():
             run_case(vamir, outdir, case)
         path = os.path.join(outdir, case + ".json")
         if os.path.exists(path) and os.path.getsize(path) > 0:
-            with open(path) as f:
-                results[case] = json.load(f)
+            results[case] = load_case(outdir, case)
     if not results:
         sys.exit("no results in " + outdir)
     print_summary(results)
