@@ -79,8 +79,8 @@ struct ActiveInterfaceOptions {
   /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision.
   double tau = 0.5;
   /// Stop when the bookkeeping E is at most this (fraction units), 3D. 1e-4 (0.01%) is 50 times
-  /// below the 0.5% the paper's 3D cases are held to; on spheres 64^3 it is reached in about half
-  /// the sweeps the stall rule below would run, with E falling by only 1-2% per sweep by then.
+  /// below the 0.5% the paper's 3D cases are held to; spheres 64^3 reaches it after 46 sweeps,
+  /// where running on to the stall rule below takes 88 sweeps for E 0.0017%.
   double tolerance = 1e-4;
   /// The same in 2D, where a whole run takes a fraction of a second and the paper's junction
   /// (0.0043%) needs E well below 1e-4: in practice 2D runs end by the stall rule.
@@ -94,8 +94,8 @@ struct ActiveInterfaceOptions {
   /// curved interfaces and a fixed beta / alpha leaves a residual error proportional to alpha /
   /// beta times the curvature, whereas the interface is already smooth when the error stalls.
   /// beta falls only gently: on a two-material sheet the volume force has no random part to
-  /// settle, and a weak beta is what made the last hundred sweeps of a run crawl (spheres 32^3:
-  /// E 1e-4 after about 70 sweeps with 0.95, 180 with 0.6).
+  /// settle, and a weak beta is what made the last hundred sweeps of a run crawl (spheres 32^3,
+  /// otherwise the former defaults: E 1e-4 after about 75 sweeps with 0.95, 185 with 0.6).
   int stall_sweeps = 4;
   double stall_improvement = 0.05;
   double anneal_factor = 0.95;
