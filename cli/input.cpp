@@ -86,7 +86,8 @@ void write_problem(const Problem& problem, const std::string& path, const WriteO
       write_vdb_fractions(problem, path);
     return;
   }
-  if (options.format == FractionFormat::automatic && ext != ".vtk" && ext != ".vti" && ext != ".vtr")
+  if (options.format == FractionFormat::automatic && ext != ".vtk" && ext != ".vti" &&
+      ext != ".vtr")
     throw UsageError(path + ": cannot tell the fraction file format from the extension '" + ext +
                      "'; use .vtk, .vti, .vtr, .npy or .vdb, or name a format");
   write_fractions(problem, path, options);

@@ -1,6 +1,7 @@
 // `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
 //  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
-//  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets OUT.vdb]`
+//  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
+//  OUT.vdb]`
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,8 +16,8 @@
 #include <sstream>
 
 #include "commands.h"
-#include "report.h"
 #include "input.h"
+#include "report.h"
 #include "strategies.h"
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
@@ -65,7 +66,8 @@ class Stopwatch {
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   if (!ext.empty()) ext.erase(0, 1);  // the dot
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -73,16 +75,18 @@ std::string lower_extension(const std::string& path) {
 void check_output_format(const std::string& path) {
   const std::string ext = lower_extension(path);
   if (ext != "vtk" && ext != "vtp" && ext != "ply" && ext != "obj" && ext != "png")
-    throw UsageError("-o " + path + ": " +
-                     (ext.empty() ? "no extension to name the format" : "unknown output format '." + ext + "'") +
-                     " (known: .vtk, .vtp, .ply, .obj, .png)");
+    throw UsageError(
+        "-o " + path + ": " +
+        (ext.empty() ? "no extension to name the format" : "unknown output format '." + ext + "'") +
+        " (known: .vtk, .vtp, .ply, .obj, .png)");
 }
 
 // An output path whose directory is missing fails before the run, not after minutes of it.
 void check_output_directory(const std::string& option, const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent))
-    throw UsageError(option + " " + path + ": the directory " + parent.string() + " does not exist");
+    throw UsageError(option + " " + path + ": the directory " + parent.string() +
+                     " does not exist");
   if (std::filesystem::is_directory(path))
     throw UsageError(option + " " + path + ": is a directory, not a file name");
 }
@@ -95,14 +99,16 @@ void check_outputs(const ReconstructArguments& args) {
   if (!args.save_levelsets.empty()) {
     if (args.strategy != "levelset") throw UsageError("--save-levelsets needs --strategy levelset");
     if (lower_extension(args.save_levelsets) != "vdb")
-      throw UsageError("--save-levelsets " + args.save_levelsets + ": level sets are written as .vdb");
+      throw UsageError("--save-levelsets " + args.save_levelsets +
+                       ": level sets are written as .vdb");
     check_output_directory("--save-levelsets", args.save_levelsets);
   }
   if (!args.split_directory.empty()) {
     region_format_from_name(args.split_format);
     if (std::filesystem::exists(args.split_directory) &&
         !std::filesystem::is_directory(args.split_directory))
-      throw UsageError("--split-regions " + args.split_directory + ": exists and is not a directory");
+      throw UsageError("--split-regions " + args.split_directory +
+                       ": exists and is not a directory");
   }
   const std::string ext = lower_extension(args.output);
   if (!args.fields.empty() && (ext == "obj" || ext == "png"))
@@ -185,7 +191,8 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   const Problem problem = read_problem(args.input, args.input_options);
   seconds["read"] = clock.lap();
   if (!args.split_directory.empty() && problem.grid.dimension != 3)
-    throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input + " is 2D");
+    throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input +
+                     " is 2D");
   // Unknown field names fail here, before the evolution's minutes are spent.
   if (!args.fields.empty()) {
     Reconstruction empty;
@@ -203,7 +210,8 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   for (const auto& [name, value] : strategy->parameters())
     if (name == "max_sweeps") total_sweeps = int(value);
   const Progress progress(total_sweeps);
-  StrategyResult result = strategy->evolve(problem, labels, [&](const TracePoint& t) { progress(t); });
+  StrategyResult result =
+      strategy->evolve(problem, labels, [&](const TracePoint& t) { progress(t); });
   progress.finish();
   seconds["evolve"] = clock.lap();
   for (const auto& [stage, s] : result.stage_seconds) seconds["strategy"][stage] = s;
@@ -235,7 +243,8 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   for (const auto& [name, value] : strategy->parameters()) report["parameters"][name] = value;
   report["seconds"] = seconds;
   if (!args.report.empty())
-    write_atomically(args.report, [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
+    write_atomically(args.report,
+                     [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
 
   std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
             << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
@@ -266,7 +275,8 @@ void add_reconstruct_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--split-regions", args->split_directory,
                   "3D: also write one closed surface per material into this directory");
-  cmd->add_option("--split-format", args->split_format, "Format of --split-regions: ply, obj or stl")
+  cmd->add_option("--split-format", args->split_format,
+                  "Format of --split-regions: ply, obj or stl")
       ->capture_default_str();
   cmd->add_option("--save-levelsets", args->save_levelsets,
                   "levelset: write the final level sets, one FloatGrid per material (.vdb)");
@@ -275,12 +285,14 @@ void add_reconstruct_command(CLI::App& app) {
   cmd->add_option("-D,--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--alpha", args->alpha, "Weight of the smoothing force (strategy default if unset)");
+  cmd->add_option("--alpha", args->alpha,
+                  "Weight of the smoothing force (strategy default if unset)");
   cmd->add_option("--beta", args->beta, "Weight of the volume force (strategy default if unset)");
   cmd->add_option("--tau", args->tau, "Subdivision threshold (strategy default if unset)");
   cmd->add_option("--max-sweeps", args->max_sweeps, "Cap on sweeps (strategy default if unset)");
-  cmd->add_option("--tolerance", args->tolerance,
-                  "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
+  cmd->add_option(
+      "--tolerance", args->tolerance,
+      "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
   cmd->callback([args, cmd] { run_reconstruct(*args, *cmd); });
 }
 

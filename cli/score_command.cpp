@@ -1,4 +1,5 @@
-// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--spacing H..] [--origin X..] [--json]`
+// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--spacing H..] [--origin X..]
+// [--json]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -36,7 +37,8 @@ MaterialId material_by_name_or_id(const Problem& problem, const std::string& key
   throw UsageError("--region: no material '" + key + "' (known: " + known + ")");
 }
 
-Reconstruction regions_reconstruction(const Problem& problem, const std::vector<std::string>& regions) {
+Reconstruction regions_reconstruction(const Problem& problem,
+                                      const std::vector<std::string>& regions) {
   std::vector<Reconstruction> parts;
   std::vector<char> given(problem.material_count(), 0);
   for (const auto& region : regions) {
@@ -44,13 +46,15 @@ Reconstruction regions_reconstruction(const Problem& problem, const std::vector<
     if (eq == std::string::npos || eq == 0 || eq + 1 == region.size())
       throw UsageError("--region expects MATERIAL=FILE, got '" + region + "'");
     const MaterialId m = material_by_name_or_id(problem, region.substr(0, eq));
-    if (given[m]) throw UsageError("--region: material '" + problem.materials[m] + "' is given twice");
+    if (given[m])
+      throw UsageError("--region: material '" + problem.materials[m] + "' is given twice");
     given[m] = 1;
     const std::string path = region.substr(eq + 1);
     Reconstruction part = read_region(path, m, problem.grid.dimension);
     // An inward-oriented surface would subtract its volume from the cells: refuse it.
     if (region_components(part, m).volume < 0)
-      throw InputError(path + ": the surface encloses a negative volume; its faces must be "
+      throw InputError(path +
+                       ": the surface encloses a negative volume; its faces must be "
                        "oriented outward (reverse them)");
     parts.push_back(std::move(part));
   }
@@ -83,8 +87,9 @@ void run_score(const ScoreArguments& args) {
   if (args.mesh.empty() == args.regions.empty())
     throw UsageError("score needs either a MESH file or --region MATERIAL=FILE options (not both)");
   const Problem problem = read_problem(args.fractions, args.input);
-  const Reconstruction reconstruction =
-      args.mesh.empty() ? regions_reconstruction(problem, args.regions) : read_reconstruction(args.mesh);
+  const Reconstruction reconstruction = args.mesh.empty()
+                                            ? regions_reconstruction(problem, args.regions)
+                                            : read_reconstruction(args.mesh);
   if (!args.mesh.empty()) check_mesh_fits(problem, reconstruction, args);
   const Score s = score(problem, reconstruction);
   if (args.json) {
@@ -101,14 +106,17 @@ void run_score(const ScoreArguments& args) {
 void add_score_command(CLI::App& app) {
   auto args = std::make_shared<ScoreArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "score", "Score a reconstruction against fractions with the exact metric, from its faces alone");
-  cmd->add_option("FRACTIONS", args->fractions, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+      "score",
+      "Score a reconstruction against fractions with the exact metric, from its faces alone");
+  cmd->add_option("FRACTIONS", args->fractions, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")
+      ->required();
   add_input_options(cmd, args->input);
   cmd->add_option("MESH", args->mesh,
                   "Reconstruction file (.vtk/.vtp/.ply/.obj with front and back materials)");
-  cmd->add_option("--region", args->regions,
-                  "MATERIAL=FILE: a closed, outward-oriented surface of one material (OBJ, OFF, STL, "
-                  "PLY, VTK polydata); repeat for each material");
+  cmd->add_option(
+      "--region", args->regions,
+      "MATERIAL=FILE: a closed, outward-oriented surface of one material (OBJ, OFF, STL, "
+      "PLY, VTK polydata); repeat for each material");
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] { run_score(*args); });
 }

@@ -65,7 +65,8 @@ TEST(StrategyComparison, BothRowsAreScoredByTheOneMetric) {
 TEST(StrategyComparison, LetterAKeepsItsHoleInBoth) {
   const Problem p = generate_case("letter-a");
   for (const ComparisonRow& row : compare_both(p).rows) {
-    const RegionComponents letter = region_components(row.reconstruction, material_named(p, "letter"));
+    const RegionComponents letter =
+        region_components(row.reconstruction, material_named(p, "letter"));
     const RegionComponents background =
         region_components(row.reconstruction, material_named(p, "background"));
     EXPECT_EQ(letter.solid_components, 1) << row.strategy;

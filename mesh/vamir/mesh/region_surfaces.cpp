@@ -429,8 +429,7 @@ void write_region_surface(const SurfaceMesh& surface, const std::string& path,
     return;
   }
   OpenMesh::IO::Options flags;
-  if (options.encoding == SurfaceEncoding::binary)
-    flags += OpenMesh::IO::Options::Binary;
+  if (options.encoding == SurfaceEncoding::binary) flags += OpenMesh::IO::Options::Binary;
   const QuietOpenMeshLog quiet;
   write_atomically(path, [&](std::ostream& out) {
     if (!OpenMesh::IO::write_mesh(surface, out, ext, flags, single_precision_digits))
