@@ -1,18 +1,18 @@
 #include "vamir/mesh/active_interface.h"
 
-#include <algorithm>
-#include <atomic>
-#include <bit>
-#include <iterator>
-#include <cassert>
-#include <cmath>
-#include <string>
-#include <tuple>
-
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <iterator>
+#include <string>
+#include <tuple>
 
 #include "vamir/clip.h"
 #include "vamir/error.h"
@@ -67,8 +67,9 @@ class RandomStream {
 using CellVolumes = std::vector<MaterialFraction>;  // sorted by material; .fraction = volume
 
 void add_volume(CellVolumes& cell, MaterialId m, double v) {
-  auto it = std::lower_bound(cell.begin(), cell.end(), m,
-                             [](const MaterialFraction& e, MaterialId x) { return e.material < x; });
+  auto it =
+      std::lower_bound(cell.begin(), cell.end(), m,
+                       [](const MaterialFraction& e, MaterialId x) { return e.material < x; });
   if (it != cell.end() && it->material == m)
     it->fraction += v;
   else
@@ -128,7 +129,8 @@ struct Opposite {
 };
 
 Opposite opposite(const Face& f, std::uint32_t v, int dimension) {
-  if (dimension == 2) return f.vertex[1] == v ? Opposite{f.vertex[0], 0, true} : Opposite{f.vertex[1], 0, false};
+  if (dimension == 2)
+    return f.vertex[1] == v ? Opposite{f.vertex[0], 0, true} : Opposite{f.vertex[1], 0, false};
   const int k = f.vertex[0] == v ? 0 : (f.vertex[1] == v ? 1 : 2);
   return {f.vertex[(k + 1) % 3], f.vertex[(k + 2) % 3], false};
 }
@@ -145,8 +147,8 @@ struct ActiveInterface::State {
   ActiveInterfaceOptions options;
   Reconstruction mesh;
   InterfaceMesh topology;
-  std::vector<std::uint32_t> movable;  // ascending (see movable_vertices)
-  bool topology_current = false;       // topology and movable describe the mesh
+  std::vector<std::uint32_t> movable;                  // ascending (see movable_vertices)
+  bool topology_current = false;                       // topology and movable describe the mesh
   tbb::enumerable_thread_specific<Scratch> scratches;  // kept across sweeps: no reallocation
   FaceHash hash;
   std::vector<CellVolumes> volumes;
@@ -155,7 +157,7 @@ struct ActiveInterface::State {
   Vec3 max_step, max_edge, split_extent;
   double cell_width = 1;  // mean cell size, world units
   double min_face_size = 0;
-  double max_face_size = 0;  // tau in world units
+  double max_face_size = 0;   // tau in world units
   double smallest_width = 1;  // the smallest cell width over all axes, world units
   int sweeps = 0;
   std::vector<char> dead_faces;  // during coarsening: faces a collapse removed
@@ -180,8 +182,11 @@ struct ActiveInterface::State {
     smallest_width = std::min(h_min.x, h_min.y);
     if (grid.dimension == 3) smallest_width = std::min(smallest_width, h_min.z);
     max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
-    min_face_size = options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
-    snap_to_domain(mesh, domain, snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
+    min_face_size =
+        options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
+    snap_to_domain(
+        mesh, domain,
+        snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
     subdivide_mesh();
     update_topology();
     initialize_volumes();
@@ -192,7 +197,8 @@ struct ActiveInterface::State {
   static Vec3 smallest_widths(const Grid& g) {
     Vec3 h{1e300, 1e300, 1e300};
     for (int a = 0; a < 3; ++a)
-      for (std::size_t i = 0; i + 1 < g.nodes[a].size(); ++i) h[a] = std::min(h[a], g.width(a, int(i)));
+      for (std::size_t i = 0; i + 1 < g.nodes[a].size(); ++i)
+        h[a] = std::min(h[a], g.width(a, int(i)));
     return h;
   }
 
@@ -255,7 +261,8 @@ struct ActiveInterface::State {
   }
 
   CellCoord cell_holding(const Vec3& p) const {
-    return {grid.locate(0, p.x), grid.locate(1, p.y), grid.dimension == 3 ? grid.locate(2, p.z) : 0};
+    return {grid.locate(0, p.x), grid.locate(1, p.y),
+            grid.dimension == 3 ? grid.locate(2, p.z) : 0};
   }
 
   double fraction_error(CellIndex c, MaterialId m) const {
@@ -266,7 +273,8 @@ struct ActiveInterface::State {
     double sum = 0;
     for (const CellIndex c : mixed_cells) {
       double worst = 0;
-      for (const auto& e : volumes[c]) worst = std::max(worst, std::abs(fraction_error(c, e.material)));
+      for (const auto& e : volumes[c])
+        worst = std::max(worst, std::abs(fraction_error(c, e.material)));
       for (const auto& g : problem.fractions.cell(c))
         worst = std::max(worst, std::abs(fraction_error(c, g.material)));
       sum += worst;
@@ -308,7 +316,8 @@ struct ActiveInterface::State {
   }
 
   // `collapsing_onto`: in an edge collapse, the vertex v merges with; its faces with v vanish.
-  bool face_stays_valid(std::uint32_t v, const Vec3& q, std::uint32_t collapsing_onto = no_vertex) const {
+  bool face_stays_valid(std::uint32_t v, const Vec3& q,
+                        std::uint32_t collapsing_onto = no_vertex) const {
     const Vec3& p = mesh.points[v];
     for (const std::uint32_t f : topology.vertex_faces[v]) {
       if (has_vertex(mesh.faces[f], collapsing_onto, grid.dimension)) continue;
@@ -385,7 +394,8 @@ struct ActiveInterface::State {
     const std::array<Vec3, 3> gp{mesh.points[g.vertex[0]], mesh.points[g.vertex[1]],
                                  mesh.points[g.vertex[2]]};
     const bool shares_q = has_vertex(g, q_vertex, 3);
-    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp)) return true;
+    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segment_meets_triangle(p, q, gp))
+      return true;
     for (const SweptFace& o : scratch.swept) {
       if (!overlap(o.box, gbox)) continue;
       const Vec3 &a = mesh.points[o.a], &b = mesh.points[o.b];
@@ -423,7 +433,8 @@ struct ActiveInterface::State {
     const Vec3& p = mesh.points[v];
     const Vec3 &g0 = mesh.points[g.vertex[0]], &g1 = mesh.points[g.vertex[1]];
     const bool shares_q = has_vertex(g, q_vertex, 2);
-    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1)) return true;
+    if (!shares_q && overlap(bounds_of({p, q}), gbox) && segments_meet_2d(p, q, g0, g1))
+      return true;
     for (const SweptFace& o : scratch.swept) {
       if (!overlap(o.box, gbox)) continue;
       const Vec3& a = mesh.points[o.a];
@@ -497,7 +508,9 @@ struct ActiveInterface::State {
   // so that the faces of one sheet are oriented alike.
   Vec3 oriented_normal(std::uint32_t f, std::uint32_t v, const Vec3& pv) const {
     const Face& face = mesh.faces[f];
-    const auto at = [&](int k) -> const Vec3& { return face.vertex[k] == v ? pv : mesh.points[face.vertex[k]]; };
+    const auto at = [&](int k) -> const Vec3& {
+      return face.vertex[k] == v ? pv : mesh.points[face.vertex[k]];
+    };
     const Vec3 n = cross(at(1) - at(0), at(2) - at(0));
     return face.front < face.back ? n : -n;
   }
@@ -540,7 +553,8 @@ struct ActiveInterface::State {
       for (const int edge : {k, (k + 2) % 3}) {
         const std::uint32_t g = across[edge];
         if (g == no_face || g <= f || has_vertex(mesh.faces[g], skip, 3)) continue;
-        const std::size_t j = std::size_t(std::lower_bound(fan.begin(), fan.end(), g) - fan.begin());
+        const std::size_t j =
+            std::size_t(std::lower_bound(fan.begin(), fan.end(), g) - fan.begin());
         if (bent(before[i], before[j], after[i], after[j])) return true;
       }
       // The faces across the outer edge (a, b): one unless (a, b) is a junction edge.
@@ -582,7 +596,8 @@ struct ActiveInterface::State {
           clip_tetrahedron(grid, {mesh.points[o.a], mesh.points[o.b], p, q}, visit);
         } else {
           const Vec3& a = mesh.points[o.a];
-          clip_triangle(grid, o.v_is_head ? std::array<Vec3, 3>{a, q, p} : std::array<Vec3, 3>{p, q, a},
+          clip_triangle(grid,
+                        o.v_is_head ? std::array<Vec3, 3>{a, q, p} : std::array<Vec3, 3>{p, q, a},
                         visit);
         }
       }
@@ -618,7 +633,8 @@ struct ActiveInterface::State {
       if (topology.held_axes[v] & (1u << a)) force[a] = 0;
     double scale = 1;
     for (int a = 0; a < grid.dimension; ++a)
-      if (std::abs(force[a]) > max_step[a]) scale = std::min(scale, max_step[a] / std::abs(force[a]));
+      if (std::abs(force[a]) > max_step[a])
+        scale = std::min(scale, max_step[a] / std::abs(force[a]));
     force *= scale;
     if (norm(force) <= negligible_step * cell_width) return false;
     for (int attempt = 0; attempt < move_attempts; ++attempt, force *= 0.5) {
@@ -651,8 +667,10 @@ struct ActiveInterface::State {
       const CellCoord c = cell_holding(mesh.points[v]);
       const CellCoord b{c[0] / 2, c[1] / 2, c[2] / 2};
       const std::uint64_t colour = (b[0] & 1) | ((b[1] & 1) << 1) | ((b[2] & 1) << 2);
-      const std::uint64_t index = b[0] + std::uint64_t(blocks[0]) * (b[1] + std::uint64_t(blocks[1]) * b[2]);
-      items[i] = {(colour << 56) | index, RandomStream(options.random_seed, std::uint64_t(sweeps), v).next(), v};
+      const std::uint64_t index =
+          b[0] + std::uint64_t(blocks[0]) * (b[1] + std::uint64_t(blocks[1]) * b[2]);
+      items[i] = {(colour << 56) | index,
+                  RandomStream(options.random_seed, std::uint64_t(sweeps), v).next(), v};
     });
     tbb::parallel_sort(items.begin(), items.end(), [](const Item& x, const Item& y) {
       return std::tie(x.group, x.rank, x.vertex) < std::tie(y.group, y.rank, y.vertex);
@@ -669,12 +687,14 @@ struct ActiveInterface::State {
     while (first + 1 < block_start.size()) {
       const std::uint64_t colour = items[block_start[first]].group >> 56;
       std::size_t last = first;
-      while (last + 1 < block_start.size() && (items[block_start[last]].group >> 56) == colour) ++last;
+      while (last + 1 < block_start.size() && (items[block_start[last]].group >> 56) == colour)
+        ++last;
       tbb::parallel_for(tbb::blocked_range<std::size_t>(first, last), [&](const auto& range) {
         Scratch& scratch = scratches.local();
         std::int64_t tried = 0, moved = 0;
         for (std::size_t blk = range.begin(); blk != range.end(); ++blk) {
-          const std::uint64_t index = items[block_start[blk]].group & ((std::uint64_t(1) << 56) - 1);
+          const std::uint64_t index =
+              items[block_start[blk]].group & ((std::uint64_t(1) << 56) - 1);
           const CellCoord block{int(index % blocks[0]), int((index / blocks[0]) % blocks[1]),
                                 int(index / (std::uint64_t(blocks[0]) * blocks[1]))};
           for (std::size_t i = block_start[blk]; i < block_start[blk + 1]; ++i) {
@@ -715,7 +735,8 @@ struct ActiveInterface::State {
       ++shared;
       if (grid.dimension == 3)
         for (int k = 0; k < 3; ++k)
-          if (face.vertex[k] != u && face.vertex[k] != v) opposite_vertices.push_back(face.vertex[k]);
+          if (face.vertex[k] != u && face.vertex[k] != v)
+            opposite_vertices.push_back(face.vertex[k]);
     }
     if (shared != (grid.dimension == 3 ? 2 : 1)) return false;
     std::sort(opposite_vertices.begin(), opposite_vertices.end());
@@ -817,7 +838,8 @@ struct ActiveInterface::State {
       nearest.clear();
       for (const std::uint32_t u : topology.neighbours[v]) {
         const Vec3 e = mesh.points[u] - mesh.points[v];
-        if (!locked[u] && dot(e, e) < shorter_than * shorter_than) nearest.emplace_back(dot(e, e), u);
+        if (!locked[u] && dot(e, e) < shorter_than * shorter_than)
+          nearest.emplace_back(dot(e, e), u);
       }
       std::sort(nearest.begin(), nearest.end());
       for (const auto& [length, u] : nearest) {
@@ -848,7 +870,8 @@ struct ActiveInterface::State {
 
 namespace {
 
-void check_options(const Problem& problem, const Reconstruction& mesh, const ActiveInterfaceOptions& o) {
+void check_options(const Problem& problem, const Reconstruction& mesh,
+                   const ActiveInterfaceOptions& o) {
   if (mesh.dimension != problem.grid.dimension)
     throw UsageError("The seed mesh is " + std::to_string(mesh.dimension) + "D but the grid is " +
                      std::to_string(problem.grid.dimension) + "D.");
@@ -882,7 +905,9 @@ ActiveInterface::ActiveInterface(const Problem& problem, Reconstruction seed_mes
 
 ActiveInterface::~ActiveInterface() = default;
 
-SweepStatistics ActiveInterface::sweep(double alpha, double beta) { return state_->sweep(alpha, beta); }
+SweepStatistics ActiveInterface::sweep(double alpha, double beta) {
+  return state_->sweep(alpha, beta);
+}
 int ActiveInterface::subdivide() { return state_->subdivide_mesh(); }
 int ActiveInterface::coarsen() { return state_->coarsen(); }
 double ActiveInterface::error() const { return state_->error(); }

@@ -85,7 +85,7 @@ struct ActiveInterfaceOptions {
   /// The same in 2D, where a whole run takes a fraction of a second and the paper's junction
   /// (0.0043%) needs E well below 1e-4: in practice 2D runs end by the stall rule.
   double tolerance_2d = 1e-5;
-  int max_sweeps = 400;         ///< cap on sweeps (a sweep: one update attempt per vertex)
+  int max_sweeps = 400;  ///< cap on sweeps (a sweep: one update attempt per vertex)
   std::uint64_t random_seed = 1;
   /// Annealing (section 5: alpha and beta "decreased at a rate relative to the change in
   /// error"): when the best E has not fallen by stall_improvement (relative) for stall_sweeps
@@ -100,7 +100,7 @@ struct ActiveInterfaceOptions {
   double stall_improvement = 0.05;
   double anneal_factor = 0.95;
   double alpha_anneal_factor = 0.25;
-  int max_anneals = 5;          ///< stop (converged) after this many reductions
+  int max_anneals = 5;            ///< stop (converged) after this many reductions
   int subdivision_interval = 10;  ///< sweeps between subdivision (and coarsening) passes
   /// Coarsening, the opposite of subdivision (the seed mesh is at subcell resolution, far finer
   /// than the interface needs; the paper only subdivides): after coarsen_after sweeps, and then

@@ -1,14 +1,14 @@
 #include "vamir/mesh/interface_mesh.h"
 
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 #include <tuple>
 #include <utility>
-
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 
 #include "vamir/error.h"
 
@@ -128,7 +128,7 @@ std::vector<char> junction_flags_2d(const Reconstruction& mesh, const IndexLists
 }
 
 struct Edges3D {
-  std::vector<Pair> junction;  // the junction edges as vertex pairs (a < b)
+  std::vector<Pair> junction;                        // the junction edges as vertex pairs (a < b)
   std::vector<std::array<std::uint32_t, 3>> across;  // see InterfaceMesh::face_across
 };
 
@@ -196,11 +196,12 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain) {
 
   result.vertex_faces = incident_faces(mesh);
   const IndexLists& vertex_faces = result.vertex_faces;
-  result.neighbours = lists_per_vertex(count, [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
-    for (const std::uint32_t f : vertex_faces[v])
-      for (int k = 0; k < n; ++k)
-        if (mesh.faces[f].vertex[k] != v) out.push_back(mesh.faces[f].vertex[k]);
-  });
+  result.neighbours =
+      lists_per_vertex(count, [&](std::uint32_t v, std::vector<std::uint32_t>& out) {
+        for (const std::uint32_t f : vertex_faces[v])
+          for (int k = 0; k < n; ++k)
+            if (mesh.faces[f].vertex[k] != v) out.push_back(mesh.faces[f].vertex[k]);
+      });
 
   result.held_axes.resize(count);
   tbb::parallel_for(std::size_t(0), count, [&](std::size_t v) {

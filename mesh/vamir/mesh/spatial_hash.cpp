@@ -1,9 +1,9 @@
 #include "vamir/mesh/spatial_hash.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <tbb/parallel_for.h>
 
 #include "vamir/mesh/interface_mesh.h"
 
@@ -14,12 +14,14 @@ FaceHash::FaceHash(const Box& domain, Vec3 bin, int dimension, std::int64_t max_
   const auto count = [&](const Vec3& size) {
     std::int64_t n = 1;
     for (int a = 0; a < dimension; ++a)
-      n *= std::max<std::int64_t>(1, std::int64_t(std::ceil((domain.hi[a] - domain.lo[a]) / size[a])));
+      n *= std::max<std::int64_t>(1,
+                                  std::int64_t(std::ceil((domain.hi[a] - domain.lo[a]) / size[a])));
     return n;
   };
   while (count(bin) > std::max<std::int64_t>(max_bins, 1)) bin *= 1.25;
   for (int a = 0; a < 3; ++a) {
-    bins_[a] = a < dimension ? std::max(1, int(std::ceil((domain.hi[a] - domain.lo[a]) / bin[a]))) : 1;
+    bins_[a] =
+        a < dimension ? std::max(1, int(std::ceil((domain.hi[a] - domain.lo[a]) / bin[a]))) : 1;
     inverse_bin_[a] = a < dimension ? 1 / bin[a] : 0;
   }
 }

@@ -57,8 +57,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> edges_to_split(
 
 // The faces holding each of `edges` (sorted), sorted by edge, then face. Only the few edges of a
 // pass are sorted, not every edge of the mesh.
-std::vector<EdgeFace> edge_faces(const Reconstruction& mesh,
-                                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+std::vector<EdgeFace> edge_faces(
+    const Reconstruction& mesh, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
   const int n = mesh.dimension == 3 ? 3 : 2;
   std::vector<char> starts_an_edge(mesh.points.size(), 0);
   for (const auto& e : edges) starts_an_edge[e.first] = 1;
