@@ -18,6 +18,7 @@ import sys
 
 CASES = ["junction", "letter-a", "voronoi", "bubble", "swirler", "sphere-box", "heightfield", "spheres"]
 TWO_D = {"junction", "letter-a"}
+ORDER = ["explicit", "levelset", "plic", "isosurface", "isosurface-iterated", "discrete"]
 
 
 def run_case(vamir, outdir, case):
@@ -51,10 +52,10 @@ def load_case(outdir, case):
             names = [r["name"] for r in rows]
             if row["name"] in names:
                 rows[names.index(row["name"])] = row
-            elif row["name"] == "levelset":
-                rows.insert(min(1, len(rows)), row)  # beside explicit, as `compare` orders them
             else:
                 rows.append(row)
+    # In the order `vamir compare` registers the strategies.
+    rows.sort(key=lambda r: ORDER.index(r["name"]) if r["name"] in ORDER else len(ORDER))
     return data
 
 
