@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "evolution_options.h"
 #include "input.h"
 #include "report.h"
 #include "strategies.h"
@@ -34,10 +35,7 @@ struct CompareArguments {
   bool json = false;
   std::string plot;
   std::string render;
-  EvolutionParameters parameters;
-  // CLI11 binds plain values; the optionals are set from the ones given.
-  double alpha = 0, beta = 0, tau = 0, tolerance = 0;
-  int max_sweeps = 0;
+  EvolutionArguments evolution;
 };
 
 bool has_png_extension(const std::string& path) {
@@ -137,11 +135,7 @@ void write_renders(const Problem& problem, const Comparison& c, const CompareArg
 }
 
 void run_compare(CompareArguments& args, const CLI::App& cmd) {
-  if (cmd.count("--alpha")) args.parameters.alpha = args.alpha;
-  if (cmd.count("--beta")) args.parameters.beta = args.beta;
-  if (cmd.count("--tau")) args.parameters.tau = args.tau;
-  if (cmd.count("--tolerance")) args.parameters.tolerance = args.tolerance;
-  if (cmd.count("--max-sweeps")) args.parameters.max_sweeps = args.max_sweeps;
+  const EvolutionParameters parameters = evolution_parameters(args.evolution, cmd);
   if (!args.plot.empty() && !has_png_extension(args.plot))
     throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
   const StrategyRegistry registry = strategy_registry();
@@ -152,7 +146,7 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
 
   ComparisonOptions options;
   options.strategies = args.strategies;
-  options.parameters = args.parameters;
+  options.parameters = parameters;
   options.keep_meshes = KeepMeshes::yes;  // for the components and the pictures
   if (isatty(STDERR_FILENO) != 0)
     options.starting = [](const std::string& name) {
@@ -188,19 +182,7 @@ void add_compare_command(CLI::App& app) {
   cmd->add_option(
       "--render", args->render,
       "2D problems: write one picture per method and compare.png, side by side, into this folder");
-  cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
-      ->capture_default_str();
-  cmd->add_option("-D,--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  cmd->add_option("--alpha", args->alpha,
-                  "Weight of the smoothing force (strategy default if unset)");
-  cmd->add_option("--beta", args->beta, "Weight of the volume force (strategy default if unset)");
-  cmd->add_option("--tau", args->tau, "Subdivision threshold (strategy default if unset)");
-  cmd->add_option("--max-sweeps", args->max_sweeps, "Cap on sweeps (strategy default if unset)");
-  cmd->add_option(
-      "--tolerance", args->tolerance,
-      "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
+  add_evolution_options(cmd, args->evolution);
   cmd->callback([args, cmd] { run_compare(*args, *cmd); });
 }
 

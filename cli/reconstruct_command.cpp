@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "evolution_options.h"
 #include "input.h"
 #include "report.h"
 #include "strategies.h"
@@ -44,10 +45,7 @@ struct ReconstructArguments {
   std::string split_directory;
   std::string split_format = "ply";
   InputOptions input_options;
-  EvolutionParameters parameters;
-  // CLI11 binds plain values; the optionals are set from the ones given.
-  double alpha = 0, beta = 0, tau = 0, tolerance = 0;
-  int max_sweeps = 0;
+  EvolutionArguments evolution;
 };
 
 class Stopwatch {
@@ -177,14 +175,10 @@ nlohmann::json seed_statistics_json(const Seed& seed) {
 }
 
 void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
-  if (cmd.count("--alpha")) args.parameters.alpha = args.alpha;
-  if (cmd.count("--beta")) args.parameters.beta = args.beta;
-  if (cmd.count("--tau")) args.parameters.tau = args.tau;
-  if (cmd.count("--tolerance")) args.parameters.tolerance = args.tolerance;
-  if (cmd.count("--max-sweeps")) args.parameters.max_sweeps = args.max_sweeps;
+  const EvolutionParameters parameters = evolution_parameters(args.evolution, cmd);
   check_outputs(args);
   const StrategyRegistry registry = strategy_registry({.save_levelsets = args.save_levelsets});
-  const std::unique_ptr<Strategy> strategy = registry.create(args.strategy, args.parameters);
+  const std::unique_ptr<Strategy> strategy = registry.create(args.strategy, parameters);
 
   Stopwatch clock;
   nlohmann::json seconds;
@@ -201,8 +195,8 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   }
 
   SeedOptions seed_options;
-  seed_options.subdivisions = args.parameters.subdivisions;
-  seed_options.random_seed = args.parameters.random_seed;
+  seed_options.subdivisions = parameters.subdivisions;
+  seed_options.random_seed = parameters.random_seed;
   const Seed labels = seed(problem, seed_options);
   seconds["seed"] = clock.lap();
 
@@ -280,19 +274,7 @@ void add_reconstruct_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--save-levelsets", args->save_levelsets,
                   "levelset: write the final level sets, one FloatGrid per material (.vdb)");
-  cmd->add_option("--seed", args->parameters.random_seed, "Seed of every random choice")
-      ->capture_default_str();
-  cmd->add_option("-D,--D", args->parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  cmd->add_option("--alpha", args->alpha,
-                  "Weight of the smoothing force (strategy default if unset)");
-  cmd->add_option("--beta", args->beta, "Weight of the volume force (strategy default if unset)");
-  cmd->add_option("--tau", args->tau, "Subdivision threshold (strategy default if unset)");
-  cmd->add_option("--max-sweeps", args->max_sweeps, "Cap on sweeps (strategy default if unset)");
-  cmd->add_option(
-      "--tolerance", args->tolerance,
-      "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
+  add_evolution_options(cmd, args->evolution);
   cmd->callback([args, cmd] { run_reconstruct(*args, *cmd); });
 }
 

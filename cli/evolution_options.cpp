@@ -1,0 +1,30 @@
+#include "evolution_options.h"
+
+namespace vamir::cli {
+
+void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
+  cmd->add_option("--seed", a.parameters.random_seed, "Seed of every random choice")
+      ->capture_default_str();
+  cmd->add_option("-D,--D", a.parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--alpha", a.alpha, "Weight of the smoothing force (strategy default if unset)");
+  cmd->add_option("--beta", a.beta, "Weight of the volume force (strategy default if unset)");
+  cmd->add_option("--tau", a.tau, "Subdivision threshold (strategy default if unset)");
+  cmd->add_option("--max-sweeps", a.max_sweeps, "Cap on sweeps (strategy default if unset)");
+  cmd->add_option(
+      "--tolerance", a.tolerance,
+      "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
+}
+
+EvolutionParameters evolution_parameters(const EvolutionArguments& a, const CLI::App& cmd) {
+  EvolutionParameters p = a.parameters;
+  if (cmd.count("--alpha")) p.alpha = a.alpha;
+  if (cmd.count("--beta")) p.beta = a.beta;
+  if (cmd.count("--tau")) p.tau = a.tau;
+  if (cmd.count("--tolerance")) p.tolerance = a.tolerance;
+  if (cmd.count("--max-sweeps")) p.max_sweeps = a.max_sweeps;
+  return p;
+}
+
+}  // namespace vamir::cli
