@@ -2,8 +2,6 @@
 //  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
 #include <unistd.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -37,14 +35,6 @@ struct CompareArguments {
   std::string render;
   EvolutionArguments evolution;
 };
-
-bool has_png_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == "png";
-}
 
 double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
@@ -136,7 +126,7 @@ void write_renders(const Problem& problem, const Comparison& c, const CompareArg
 
 void run_compare(CompareArguments& args, const CLI::App& cmd) {
   const EvolutionParameters parameters = evolution_parameters(args.evolution, cmd);
-  if (!args.plot.empty() && !has_png_extension(args.plot))
+  if (!args.plot.empty() && lower_extension(args.plot) != ".png")
     throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
   const StrategyRegistry registry = strategy_registry();
 

@@ -11,12 +11,6 @@
 namespace vamir::cli {
 namespace {
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 std::vector<double> number_list(const std::string& text, const char* option) {
   std::vector<double> values;
   std::stringstream in(text);
@@ -56,6 +50,12 @@ void add_input_options(CLI::App* command, InputOptions& options) {
       "--origin",
       [&options](const std::string& text) { options.origin = number_list(text, "--origin"); },
       ".npy input: the grid's lowest corner X, or X,Y[,Z] (default 0)");
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 bool is_npy_path(const std::string& path) { return lower_extension(path) == ".npy"; }

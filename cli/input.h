@@ -31,6 +31,9 @@ Problem read_problem(const std::string& path, const InputOptions& options = {});
 void write_problem(const Problem& problem, const std::string& path,
                    const WriteOptions& options = {});
 
+/// The extension of `path`'s file name with its dot, in lower case ("" when there is none).
+std::string lower_extension(const std::string& path);
+
 /// True when `path` names a .npy file (which holds no grid geometry).
 bool is_npy_path(const std::string& path);
 

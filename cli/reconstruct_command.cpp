@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -61,21 +60,13 @@ class Stopwatch {
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  if (!ext.empty()) ext.erase(0, 1);  // the dot
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 // Fails before any work when the mesh path's format cannot be written.
 void check_output_format(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != "vtk" && ext != "vtp" && ext != "ply" && ext != "obj" && ext != "png")
+  if (ext != ".vtk" && ext != ".vtp" && ext != ".ply" && ext != ".obj" && ext != ".png")
     throw UsageError(
         "-o " + path + ": " +
-        (ext.empty() ? "no extension to name the format" : "unknown output format '." + ext + "'") +
+        (ext.empty() ? "no extension to name the format" : "unknown output format '" + ext + "'") +
         " (known: .vtk, .vtp, .ply, .obj, .png)");
 }
 
@@ -96,7 +87,7 @@ void check_outputs(const ReconstructArguments& args) {
   if (!args.trace.empty()) check_output_directory("--trace", args.trace);
   if (!args.save_levelsets.empty()) {
     if (args.strategy != "levelset") throw UsageError("--save-levelsets needs --strategy levelset");
-    if (lower_extension(args.save_levelsets) != "vdb")
+    if (lower_extension(args.save_levelsets) != ".vdb")
       throw UsageError("--save-levelsets " + args.save_levelsets +
                        ": level sets are written as .vdb");
     check_output_directory("--save-levelsets", args.save_levelsets);
@@ -109,7 +100,7 @@ void check_outputs(const ReconstructArguments& args) {
                        ": exists and is not a directory");
   }
   const std::string ext = lower_extension(args.output);
-  if (!args.fields.empty() && (ext == "obj" || ext == "png"))
+  if (!args.fields.empty() && (ext == ".obj" || ext == ".png"))
     throw UsageError("--fields needs a mesh format that carries point data (.vtk, .vtp, .ply)");
   for (std::size_t i = 0; i < args.fields.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
@@ -141,7 +132,7 @@ class Progress {
 void write_mesh(const Problem& problem, const Reconstruction& r, const Score& s,
                 const ReconstructArguments& args) {
   const std::string& path = args.output;
-  if (lower_extension(path) == "png") {
+  if (lower_extension(path) == ".png") {
     // 2D as the paper's Fig. 6 (materials filled, the interface drawn, the grid faint); 3D as a
     // headless picture coloured by material.
     if (r.dimension == 2)
@@ -151,7 +142,7 @@ void write_mesh(const Problem& problem, const Reconstruction& r, const Score& s,
     return;
   }
   MeshWriteOptions options;
-  if (lower_extension(path) != "obj") {
+  if (lower_extension(path) != ".obj") {
     options.face_arrays.push_back({"cell_error", face_cell_values(problem.grid, r, s.cell_error)});
     options.point_arrays = interpolate_fields(problem, r, args.fields);
   }

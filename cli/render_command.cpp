@@ -3,7 +3,6 @@
 //  [--origin..]`
 // FILE is a reconstruction (drawn in 2D or 3D) or a fraction file (its fractions drawn).
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,12 +35,6 @@ struct RenderArguments {
   int pixels_per_cell = 24;
   int slice = -1;
 };
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 /// Legacy .vtk files hold either fractions (a grid) or a reconstruction (POLYDATA): the DATASET
 /// line of the header says which.
