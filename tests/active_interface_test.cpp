@@ -14,9 +14,12 @@
 #include "vamir/mesh/subdivision.h"
 #include "vamir/score.h"
 #include "vamir/seed.h"
+#include "volume_checks.h"
 
 namespace vamir::mesh {
 namespace {
+
+using vamir::testing::largest_volume_difference;
 
 // A material id for every point of the domain.
 using Shape = std::function<MaterialId(const Vec3&)>;
@@ -91,19 +94,6 @@ MaterialId split_disc(const Vec3& p) {
 MaterialId ball(const Vec3& p) {
   const Vec3 d = p - Vec3{0.5, 0.48, 0.52};
   return dot(d, d) < 0.3 * 0.3 ? 1 : 0;
-}
-
-// Bookkeeping volumes against the metric's, as fractions of the cell volume.
-double largest_volume_difference(const Problem& problem, const ActiveInterface& interface) {
-  const RegionVolumes exact = region_volumes(problem.grid, interface.mesh());
-  const RegionVolumes kept = interface.volumes();
-  double worst = 0;
-  for (CellIndex c = 0; c < problem.grid.cell_count(); ++c) {
-    const double v = problem.grid.cell_volume(c);
-    for (MaterialId m = 0; m < problem.material_count(); ++m)
-      worst = std::max(worst, std::abs(exact.of(c, m) - kept.of(c, m)) / v);
-  }
-  return worst;
 }
 
 TEST(ActiveInterface, IncrementalVolumesEqualTheMetric2D) {

@@ -3,8 +3,6 @@
 // every generated case, through sweeps, coarsening and subdivision.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "vamir/cases.h"
@@ -12,29 +10,19 @@
 #include "vamir/mesh/seed_mesh.h"
 #include "vamir/score.h"
 #include "vamir/seed.h"
+#include "volume_checks.h"
 
 namespace vamir {
 namespace {
+
+using vamir::testing::largest_volume_difference;
 
 struct VolumeCase {
   std::string name;
   int resolution;
 };
 
-// max over cells and materials of |kept - exact| / cell volume.
-double largest_volume_difference(const Problem& problem, const mesh::ActiveInterface& interface) {
-  const RegionVolumes exact = region_volumes(problem.grid, interface.mesh());
-  const RegionVolumes kept = interface.volumes();
-  double worst = 0;
-  for (CellIndex c = 0; c < problem.grid.cell_count(); ++c) {
-    const double v = problem.grid.cell_volume(c);
-    for (MaterialId m = 0; m < problem.material_count(); ++m)
-      worst = std::max(worst, std::abs(exact.of(c, m) - kept.of(c, m)) / v);
-  }
-  return worst;
-}
-
-class ExplicitVolumes : public testing::TestWithParam<VolumeCase> {};
+class ExplicitVolumes : public ::testing::TestWithParam<VolumeCase> {};
 
 TEST_P(ExplicitVolumes, BookkeepingEqualsTheMetric) {
   const Problem problem = generate_case(GetParam().name, {.resolution = GetParam().resolution});
@@ -51,10 +39,10 @@ TEST_P(ExplicitVolumes, BookkeepingEqualsTheMetric) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCase, ExplicitVolumes,
-                         testing::Values(VolumeCase{"sphere-box", 10}, VolumeCase{"spheres", 10},
-                                         VolumeCase{"letter-a", 20}, VolumeCase{"junction", 20},
-                                         VolumeCase{"heightfield", 16}, VolumeCase{"swirler", 12},
-                                         VolumeCase{"bubble", 10}, VolumeCase{"voronoi", 8}),
+                         ::testing::Values(VolumeCase{"sphere-box", 10}, VolumeCase{"spheres", 10},
+                                           VolumeCase{"letter-a", 20}, VolumeCase{"junction", 20},
+                                           VolumeCase{"heightfield", 16}, VolumeCase{"swirler", 12},
+                                           VolumeCase{"bubble", 10}, VolumeCase{"voronoi", 8}),
                          [](const auto& info) {
                            std::string name = info.param.name;
                            for (char& ch : name)
