@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -32,11 +33,10 @@ struct Case {
   Seed seed;
 };
 
-Case sampled_case(int dimension, int cells, int materials, const Shape& shape, int d = 5,
-                  int per_subcell = 2) {
+Case sampled_case(Grid grid, int materials, const Shape& shape, int d = 5, int per_subcell = 2) {
   Case c;
-  const CellCoord n{cells, cells, dimension == 3 ? cells : 1};
-  c.problem.grid = make_uniform_grid(dimension, n, {0, 0, 0}, {1.0 / cells, 1.0 / cells, 1.0 / cells});
+  const int dimension = grid.dimension;
+  c.problem.grid = std::move(grid);
   for (int m = 0; m < materials; ++m) c.problem.materials.push_back("m" + std::to_string(m));
   const Grid& g = c.problem.grid;
   const int s = d * per_subcell;  // samples per cell axis
@@ -59,7 +59,8 @@ Case sampled_case(int dimension, int cells, int materials, const Shape& shape, i
                        dimension == 3 ? b.lo.z + (k + 0.5) / s * (b.hi.z - b.lo.z) : 0.0};
           const MaterialId m = shape(p);
           ++count[m];
-          ++sub[(i / per_subcell) + d * ((j / per_subcell) + d * (dimension == 3 ? k / per_subcell : 0))][m];
+          ++sub[(i / per_subcell) +
+                d * ((j / per_subcell) + d * (dimension == 3 ? k / per_subcell : 0))][m];
         }
     int present = 0;
     for (int m = 0; m < materials; ++m)
@@ -79,6 +80,13 @@ Case sampled_case(int dimension, int cells, int materials, const Shape& shape, i
   }
   c.problem.fractions = Fractions::from_cells(std::move(fractions));
   return c;
+}
+
+// The same on the unit square or cube with `cells` cells per axis.
+Case sampled_case(int dimension, int cells, int materials, const Shape& shape) {
+  const CellCoord n{cells, cells, dimension == 3 ? cells : 1};
+  const double h = 1.0 / cells;
+  return sampled_case(make_uniform_grid(dimension, n, {0, 0, 0}, {h, h, h}), materials, shape);
 }
 
 MaterialId disc(const Vec3& p) {
@@ -187,6 +195,61 @@ TEST(ActiveInterface, FacesKeepTheirOrientation3D) {
   }
 }
 
+// The faces of `r` with a material on both sides (the domain boundary left out).
+Reconstruction interface_only(const Reconstruction& r) {
+  Reconstruction out = r;
+  std::erase_if(out.faces, [](const Face& f) { return f.front < 0 || f.back < 0; });
+  return out;
+}
+
+// The cells [first, first + count) along x and y, and all along z, of `problem`.
+Problem crop(const Problem& problem, int first, int count) {
+  const Grid& g = problem.grid;
+  std::array<std::vector<double>, 3> nodes{
+      std::vector<double>(g.nodes[0].begin() + first, g.nodes[0].begin() + first + count + 1),
+      std::vector<double>(g.nodes[1].begin() + first, g.nodes[1].begin() + first + count + 1),
+      g.nodes[2]};
+  Problem out;
+  out.grid = make_grid(3, nodes, "crop");
+  out.materials = problem.materials;
+  std::vector<std::vector<MaterialFraction>> cells(out.grid.cell_count());
+  for (CellIndex c = 0; c < out.grid.cell_count(); ++c) {
+    const CellCoord k = out.grid.coord(c);
+    const auto fractions = problem.fractions.cell(g.index({k[0] + first, k[1] + first, k[2]}));
+    cells[c].assign(fractions.begin(), fractions.end());
+  }
+  out.fractions = Fractions::from_cells(std::move(cells));
+  return out;
+}
+
+// A 32^2 x 10 piece of heightfield at 256^2 x 10 (exact fractions), where the cells are three
+// times as tall as wide and so are the seed's staircase risers. No face may end up overhanging
+// (facing down into the ground), and the interface must be far smoother than the staircase.
+TEST(ActiveInterface, FlatCellsGiveNoOverhangs) {
+  const Problem problem = crop(generate_case("heightfield", {.resolution = 256}), 96, 32);
+  const Reconstruction start = seed_mesh(seed(problem));
+  const ActiveInterfaceResult r = evolve_active_interface(problem, start);
+  EXPECT_EQ(r.smoothing_sweeps, 30);  // aspect ratio about 3: 3 x 9, capped
+  const MaterialId ground = 1;
+  int overhanging = 0, interface_faces = 0;
+  for (const Face& f : r.mesh.faces) {
+    if (f.front < 0 || f.back < 0) continue;
+    const Vec3 a = r.mesh.points[f.vertex[0]], b = r.mesh.points[f.vertex[1]],
+               d = r.mesh.points[f.vertex[2]];
+    const double up = cross(b - a, d - a).z * (f.front == ground ? -1 : 1);
+    ++interface_faces;
+    overhanging += up < 0;
+  }
+  EXPECT_GT(interface_faces, 1000);
+  EXPECT_EQ(overhanging, 0);
+  const double seed_angle = mean_normal_angle(interface_only(start)),
+               angle = mean_normal_angle(interface_only(r.mesh));
+  EXPECT_LT(angle, seed_angle / 5) << "seed " << seed_angle;
+  const Score s = score(problem, r.mesh);
+  EXPECT_LT(s.e_mixed, 1e-3);
+  EXPECT_EQ(s.open_edges, 0);
+}
+
 TEST(ActiveInterface, SameResultForOneAndTwoThreads) {
   const Case c = sampled_case(3, 6, 2, ball);
   ActiveInterfaceOptions options;
@@ -203,12 +266,14 @@ TEST(ActiveInterface, SameResultForOneAndTwoThreads) {
   ASSERT_EQ(one.points.size(), two.points.size());
   ASSERT_EQ(one.faces.size(), two.faces.size());
   bool identical = true;
-  for (std::size_t i = 0; i < one.points.size(); ++i) identical = identical && one.points[i] == two.points[i];
+  for (std::size_t i = 0; i < one.points.size(); ++i)
+    identical = identical && one.points[i] == two.points[i];
   EXPECT_TRUE(identical);
   options.random_seed = 2;
   const Reconstruction other = evolve_active_interface(c.problem, seed_mesh(c.seed), options).mesh;
   bool differs = other.points.size() != one.points.size();
-  for (std::size_t i = 0; !differs && i < one.points.size(); ++i) differs = !(one.points[i] == other.points[i]);
+  for (std::size_t i = 0; !differs && i < one.points.size(); ++i)
+    differs = !(one.points[i] == other.points[i]);
   EXPECT_TRUE(differs);
 }
 
@@ -281,9 +346,8 @@ TEST(InterfaceMesh, HoldsBoundaryVerticesAndSmoothsCurvesWithinThemselves) {
     return Face{{a, b, b}, front, back};
   };
   // The boundary runs counter-clockwise, so its normals point out of the domain.
-  m.faces = {segment(0, 1, -1, 0), segment(1, 2, -1, 1), segment(2, 3, -1, 1),
-             segment(3, 4, -1, 1), segment(4, 5, -1, 0), segment(5, 0, -1, 0),
-             segment(1, 6, 1, 0),  segment(6, 4, 1, 0)};
+  m.faces = {segment(0, 1, -1, 0), segment(1, 2, -1, 1), segment(2, 3, -1, 1), segment(3, 4, -1, 1),
+             segment(4, 5, -1, 0), segment(5, 0, -1, 0), segment(1, 6, 1, 0),  segment(6, 4, 1, 0)};
   const InterfaceMesh t = interface_mesh(m, Box{{0, 0, 0}, {2, 1, 1}});
   EXPECT_EQ(t.held_axes[0], 1 | 2 | 4);  // a corner
   EXPECT_EQ(t.held_axes[1], 2 | 4);      // on y = 0, free along x

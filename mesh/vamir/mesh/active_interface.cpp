@@ -25,7 +25,8 @@
 namespace vamir::mesh {
 namespace {
 
-// Fractions of the smallest cell width along each axis (the parallel invariant, see the header).
+// Fractions of the smallest cell width along each axis (edges) or over all axes (steps): the
+// parallel invariant, see the header.
 constexpr double edge_extent_limit = 0.9;
 constexpr double subdivision_extent = 0.85;
 // Coarsening makes edges of at most this many smallest cell widths (below subdivision_extent, so
@@ -35,6 +36,8 @@ constexpr double step_limit = 0.1;
 constexpr double hash_bin_size = 0.5;
 constexpr double snap_tolerance = 1e-9;
 constexpr int move_attempts = 3;
+// Cap on the smoothing sweeps before the volume force starts (ActiveInterfaceOptions).
+constexpr int max_smoothing_sweeps = 30;
 // Moves shorter than this many mean cell widths are not made (converged or flat regions).
 constexpr double negligible_step = 1e-12;
 constexpr std::uint32_t no_vertex = ~std::uint32_t(0);
@@ -154,7 +157,8 @@ struct ActiveInterface::State {
   std::vector<CellVolumes> volumes;
   std::vector<CellIndex> mixed_cells;
   Box domain;
-  Vec3 max_step, max_edge, split_extent;
+  Vec3 max_edge, split_extent;
+  double max_step = 0;    // the longest move, world units, in every direction
   double cell_width = 1;  // mean cell size, world units
   double min_face_size = 0;
   double max_face_size = 0;   // tau in world units
@@ -171,16 +175,13 @@ struct ActiveInterface::State {
              8 * p.grid.cell_count()) {
     domain = grid.bounds();
     const Vec3 h_min = smallest_widths(grid);
-    max_step = h_min * step_limit;
     max_edge = h_min * edge_extent_limit;
     split_extent = h_min * subdivision_extent;
-    if (grid.dimension == 2) {
-      max_step.z = 0;
-      max_edge.z = split_extent.z = 1e300;
-    }
+    if (grid.dimension == 2) max_edge.z = split_extent.z = 1e300;
     cell_width = std::pow(grid.domain_volume() / double(grid.cell_count()), 1.0 / grid.dimension);
     smallest_width = std::min(h_min.x, h_min.y);
     if (grid.dimension == 3) smallest_width = std::min(smallest_width, h_min.z);
+    max_step = step_limit * smallest_width;
     max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
     min_face_size =
         options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
@@ -300,7 +301,8 @@ struct ActiveInterface::State {
     return d * (1.0 / double(ring.size())) - mesh.points[v];
   }
 
-  // F_ext(A) = eps(c, A) h_c (mean unit normal into A), world units (see the header).
+  // F_ext(A) = eps(c, A) (mean unit normal into A) with each component scaled by c's width along
+  // its axis, world units (see the header).
   Vec3 external_force(std::uint32_t v, MaterialId material, CellIndex c) const {
     Vec3 n;
     int count = 0;
@@ -311,8 +313,11 @@ struct ActiveInterface::State {
       if (face.back == material) n -= unit_normal(face), ++count;
     }
     if (count == 0) return {};
-    const double h = std::pow(grid.cell_volume(c), 1.0 / grid.dimension);
-    return n * (fraction_error(c, material) * h / double(count));
+    const CellCoord cell = grid.coord(c);
+    const double scale = fraction_error(c, material) / double(count);
+    Vec3 force;
+    for (int a = 0; a < grid.dimension; ++a) force[a] = n[a] * grid.width(a, cell[a]) * scale;
+    return force;
   }
 
   // `collapsing_onto`: in an edge collapse, the vertex v merges with; its faces with v vanish.
@@ -631,11 +636,9 @@ struct ActiveInterface::State {
     Vec3 force = alpha * internal_force(v) + beta * external_force(v, chosen, c);
     for (int a = 0; a < 3; ++a)
       if (topology.held_axes[v] & (1u << a)) force[a] = 0;
-    double scale = 1;
-    for (int a = 0; a < grid.dimension; ++a)
-      if (std::abs(force[a]) > max_step[a])
-        scale = std::min(scale, max_step[a] / std::abs(force[a]));
-    force *= scale;
+    // A length limit, not one per axis: capping each axis separately would let faces whose
+    // normal lies along a wide axis outrun their neighbours on a grid of flat cells, and fold.
+    if (const double length = norm(force); length > max_step) force *= max_step / length;
     if (norm(force) <= negligible_step * cell_width) return false;
     for (int attempt = 0; attempt < move_attempts; ++attempt, force *= 0.5) {
       Vec3 q = p + force;
@@ -651,7 +654,8 @@ struct ActiveInterface::State {
 
   SweepStatistics sweep(double alpha, double beta) {
     update_topology();
-    hash.build(mesh, max_step, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
+    const Vec3 reach{max_step, max_step, grid.dimension == 3 ? max_step : 0};
+    hash.build(mesh, reach, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
 
     // Every vertex's block (of the cell holding it now), colour and random rank.
     const CellCoord cells = grid.cells();
@@ -886,6 +890,7 @@ void check_options(const Problem& problem, const Reconstruction& mesh,
           "the tolerances must be >= 0");
   require(o.max_sweeps >= 0, "max_sweeps must be >= 0");
   require(o.stall_sweeps >= 1, "stall_sweeps must be >= 1");
+  require(o.smoothing_sweeps >= 0, "smoothing_sweeps must be >= 0");
   require(o.anneal_factor > 0 && o.anneal_factor < 1, "anneal_factor must be in (0, 1)");
   require(o.alpha_anneal_factor >= 0 && o.alpha_anneal_factor < 1,
           "alpha_anneal_factor must be in [0, 1)");
@@ -917,6 +922,25 @@ int ActiveInterface::sweeps() const { return state_->sweeps; }
 
 namespace {
 
+// Mean over the mixed cells of the longest over the shortest cell width (1 on cubic cells).
+double mean_mixed_aspect(const Problem& problem) {
+  const Grid& grid = problem.grid;
+  double sum = 0;
+  std::int64_t mixed = 0;
+  for (CellIndex c = 0; c < grid.cell_count(); ++c) {
+    if (!is_mixed(problem.fractions.cell(c))) continue;
+    const CellCoord cell = grid.coord(c);
+    double shortest = 1e300, longest = 0;
+    for (int a = 0; a < grid.dimension; ++a) {
+      shortest = std::min(shortest, grid.width(a, cell[a]));
+      longest = std::max(longest, grid.width(a, cell[a]));
+    }
+    sum += longest / shortest;
+    ++mixed;
+  }
+  return mixed > 0 ? sum / double(mixed) : 1.0;
+}
+
 // Coarsening passes until one merges fewer than 1% of the vertices.
 void coarsen_fully(ActiveInterface& interface) {
   constexpr int max_passes = 8;
@@ -938,16 +962,23 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
   int stalled = 0, anneals = 0;
   const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
   const double tolerance = problem.grid.dimension == 3 ? options.tolerance : options.tolerance_2d;
+  const double aspect = mean_mixed_aspect(problem);
+  result.smoothing_sweeps =
+      std::min(max_smoothing_sweeps, int(std::lround(options.smoothing_sweeps * aspect * aspect)));
   while (interface.sweeps() < options.max_sweeps && best > tolerance) {
     if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
-    const SweepStatistics s = interface.sweep(alpha, beta);
+    const bool smoothing_only = interface.sweeps() < result.smoothing_sweeps;
+    const SweepStatistics s = interface.sweep(alpha, smoothing_only ? 0.0 : beta);
     result.attempted += s.attempted;
     result.accepted += s.accepted;
     const double e = interface.error();
     result.trace.push_back({interface.sweeps(), e});
     if (observer) observer(result.trace.back());
-    if (e <= tolerance) break;
-    if (e < best * (1 - options.stall_improvement)) {
+    if (smoothing_only) {
+      best = e;  // the stall rule judges the volume force, which starts after these sweeps
+    } else if (e <= tolerance) {
+      break;
+    } else if (e < best * (1 - options.stall_improvement)) {
       best = e;
       stalled = 0;
     } else if (++stalled >= options.stall_sweeps) {

@@ -6,14 +6,19 @@
 // One update of control point p (section 5):
 //   F_int = d - p, d the mean of p's smoothing neighbours (interface_mesh.h: junction curves and
 //           domain-boundary lines smooth within themselves);
-//   F_ext(A) = eps(c, A) h_c n_A, c the cell holding p, h_c = volume(c)^(1/dim) its size, eps the
-//           reconstructed minus the given fraction of A in c, n_A the mean of the unit normals of
-//           p's faces carrying A, each oriented into A. The paper calls the force "the oriented
-//           average of the normals"; scaling by h_c puts it in world units so that beta = 1 moves
-//           a cell's interface by about the distance that removes its error in one sweep;
+//   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p, h_c its widths along the axes and *
+//           the product per axis, eps the reconstructed minus the given fraction of A in c, n_A
+//           the mean of the unit normals of p's faces carrying A, each oriented into A. The paper
+//           calls the force "the oriented average of the normals"; the widths put it in world
+//           units so that beta = 1 moves a sheet crossing the cell normal to an axis by the
+//           distance that removes its error in one sweep. On cubic cells this is h n_A; on flat
+//           cells a single size (volume^(1/3)) moved sheets too little along the thin axis and
+//           too far along the wide ones (heightfield 258^2 x 10: E 0.030% and a mean normal angle
+//           of 0.0146 after 105 sweeps, against 0.0090% and 0.0049 after 94 with the widths);
 //   A is one of p's materials (>= 0) drawn at random, F = alpha F_int + beta F_ext(A), p' = p + F,
 //   with the coordinates of held axes (domain-boundary planes, interface_mesh.h) left unchanged
-//   and F scaled down to at most max_step per axis.
+//   and F scaled down to at most max_step long (below). In the first smoothing_sweeps sweeps
+//   beta is 0: the seed's staircase is rounded before the volume force acts on it.
 //
 // Volumes: face (a, b, p) moving p -> p' sweeps the signed tetrahedron (a, b, p, p'), positive
 // when p moves along the face's normal (towards its front): its part in each cell (clip.h) is
@@ -51,11 +56,12 @@
 // of a sweep every vertex is assigned the block of the cell holding it; the colours run one after
 // another, and within a colour all blocks are updated in parallel, each block's vertices
 // sequentially in an order drawn from (random seed, sweep, vertex). Invariant: every edge is
-// shorter than max_edge_extent = 0.9 and every step at most max_step = 0.1 of the smallest
-// cell width along each axis. Then a moving vertex's 1-ring, its swept region and every face it
-// reads stay within its block grown by one cell, and two blocks of one colour, two cells apart,
-// grown by one cell share no cell: concurrent updates touch disjoint cells and vertices. Each
-// vertex's random choices come from a counter-based stream keyed by (seed, sweep, vertex).
+// shorter than max_edge_extent = 0.9 of the smallest cell width along each axis, and every step
+// at most max_step = 0.1 of the smallest cell width over all axes long. Then a moving vertex's
+// 1-ring, its swept region and every face it reads stay within its block grown by one cell, and two
+// blocks of one colour, two cells apart, grown by one cell share no cell: concurrent updates touch
+// disjoint cells and vertices. Each vertex's random choices come from a counter-based stream keyed
+// by (seed, sweep, vertex).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -111,6 +117,15 @@ struct ActiveInterfaceOptions {
   /// change no geometry), so that the first sweeps run on about a third of its vertices.
   double coarsening = 0.25;
   int coarsen_after = 0;
+  /// Sweeps at the start with the volume force off (beta = 0), multiplied by the square of the
+  /// mixed cells' mean aspect ratio (longest over shortest width) and capped at 30: 3 on cubic
+  /// cells, 28 on heightfield's 258^2 x 10. The seed mesh is a staircase of subcell faces; with
+  /// the volume force on from the first sweep its risers are pushed sideways before the smoothing
+  /// has rounded them and fold into overhangs that later sweeps do not undo. Rounding a riser
+  /// takes a time growing with the square of its height over its tread, and on flat cells the
+  /// risers are as tall as the cells are flat (heightfield 258^2: 2680 faces facing down after 12
+  /// sweeps with 3 smoothing sweeps; mean normal angle of the output 0.0146 against 0.0036).
+  int smoothing_sweeps = 3;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
 };
@@ -157,6 +172,7 @@ struct ActiveInterfaceResult {
   Reconstruction mesh;
   int sweeps = 0;
   std::vector<TracePoint> trace;  ///< bookkeeping E after each sweep
+  int smoothing_sweeps = 0;       ///< sweeps run with the volume force off (see the options)
   double final_alpha = 0, final_beta = 0;
   std::int64_t attempted = 0, accepted = 0;
 };

@@ -69,6 +69,7 @@ ParameterList ExplicitStrategy::parameters() const {
           {"subdivision_interval", o.subdivision_interval},
           {"coarsening", o.coarsening},
           {"coarsen_after", o.coarsen_after},
+          {"smoothing_sweeps", o.smoothing_sweeps},
           {"min_face_size", o.min_face_size},
           {"min_quality", o.min_quality}};
 }
