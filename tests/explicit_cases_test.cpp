@@ -1,6 +1,8 @@
 // The explicit strategy on the paper's 3D cases at their default resolutions (section 6): the
-// metric's E below 0.5%, watertight output, and smoother than the blocky seed mesh. Slow (minutes
-// per case): built only with -DVAMIR_SLOW_TESTS=ON and labelled `slow`.
+// metric's E below 0.5%, watertight output, pure cells kept pure (the mean error over all cells
+// below E), and far smoother than the blocky seed mesh (at least 2x by the mean normal angle; the
+// cases give 3-27x). Slow (minutes per case): built only with -DVAMIR_SLOW_TESTS=ON and labelled
+// `slow`.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -25,11 +27,14 @@ TEST_P(ExplicitCase, ReachesHalfAPercentAndStaysClosed) {
   EXPECT_LT(s.e_mixed, 0.005);
   EXPECT_EQ(s.open_edges, 0);
   EXPECT_LT(s.partition_defect, 1e-9);
-  EXPECT_LT(mean_normal_angle(result.reconstruction), mean_normal_angle(seed_mesh(labels)));
+  EXPECT_LT(s.e_all, s.e_mixed);
+  const double seed_angle = mean_normal_angle(seed_mesh(labels));
+  EXPECT_LT(mean_normal_angle(result.reconstruction), seed_angle / 2) << "seed " << seed_angle;
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperCases, ExplicitCase,
-                         testing::Values("sphere-box", "spheres", "heightfield", "swirler", "bubble"),
+                         testing::Values("sphere-box", "spheres", "heightfield", "swirler",
+                                         "bubble"),
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)

@@ -17,8 +17,8 @@
 //           of 0.0146 after 105 sweeps, against 0.0090% and 0.0049 after 94 with the widths);
 //   A is one of p's materials (>= 0) drawn at random, F = alpha F_int + beta F_ext(A), p' = p + F,
 //   with the coordinates of held axes (domain-boundary planes, interface_mesh.h) left unchanged
-//   and F scaled down to at most max_step long (below). In the first smoothing_sweeps sweeps
-//   beta is 0: the seed's staircase is rounded before the volume force acts on it.
+//   and F scaled down to at most max_step long (below). In the first sweeps (see
+//   smoothing_sweeps) beta is 0: the seed's staircase is rounded before the volume force acts.
 //
 // Volumes: face (a, b, p) moving p -> p' sweeps the signed tetrahedron (a, b, p, p'), positive
 // when p moves along the face's normal (towards its front): its part in each cell (clip.h) is
@@ -119,12 +119,13 @@ struct ActiveInterfaceOptions {
   int coarsen_after = 0;
   /// Sweeps at the start with the volume force off (beta = 0), multiplied by the square of the
   /// mixed cells' mean aspect ratio (longest over shortest width) and capped at 30: 3 on cubic
-  /// cells, 28 on heightfield's 258^2 x 10. The seed mesh is a staircase of subcell faces; with
+  /// cells, 29 on heightfield's 258^2 x 10. The seed mesh is a staircase of subcell faces; with
   /// the volume force on from the first sweep its risers are pushed sideways before the smoothing
   /// has rounded them and fold into overhangs that later sweeps do not undo. Rounding a riser
   /// takes a time growing with the square of its height over its tread, and on flat cells the
-  /// risers are as tall as the cells are flat (heightfield 258^2: 2680 faces facing down after 12
-  /// sweeps with 3 smoothing sweeps; mean normal angle of the output 0.0146 against 0.0036).
+  /// risers are as much taller as the cells are flat (heightfield 258^2 x 10, F_ext scaled by
+  /// volume^(1/3): 3 smoothing sweeps left 2338 faces turned more than 120 degrees from up and a
+  /// mean normal angle of 0.0146, 15 sweeps left 8 faces and 0.0033).
   int smoothing_sweeps = 3;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
