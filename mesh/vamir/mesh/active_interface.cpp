@@ -963,8 +963,8 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
   const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
   const double tolerance = problem.grid.dimension == 3 ? options.tolerance : options.tolerance_2d;
   const double aspect = mean_mixed_aspect(problem);
-  result.smoothing_sweeps =
-      std::min(max_smoothing_sweeps, int(std::lround(options.smoothing_sweeps * aspect * aspect)));
+  result.smoothing_sweeps = int(std::lround(
+      std::min(double(max_smoothing_sweeps), options.smoothing_sweeps * aspect * aspect)));
   while (interface.sweeps() < options.max_sweeps && best > tolerance) {
     if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
     const bool smoothing_only = interface.sweeps() < result.smoothing_sweeps;
