@@ -161,10 +161,9 @@ void add_compare_command(CLI::App& app) {
                                      "and score each with the metric");
   cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
   add_input_options(cmd, args->input_options);
-  std::string known;
-  for (const auto& name : strategy_registry().names()) known += (known.empty() ? "" : ", ") + name;
   cmd->add_option("--strategies", args->strategies,
-                  "Comma-separated strategies to run, in order (default: all: " + known + ")")
+                  "Comma-separated strategies to run, in order (default: all: " +
+                      comma_list(strategy_registry().names()) + ")")
       ->delimiter(',');
   cmd->add_flag("--json", args->json, "Print JSON instead of the table");
   cmd->add_option("--plot", args->plot,

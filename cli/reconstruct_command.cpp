@@ -244,9 +244,8 @@ void add_reconstruct_command(CLI::App& app) {
       "reconstruct", "Reconstruct smooth, volume-accurate interfaces from a fraction file");
   cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
   add_input_options(cmd, args->input_options);
-  std::string known;
-  for (const auto& name : strategy_registry().names()) known += (known.empty() ? "" : ", ") + name;
-  cmd->add_option("--strategy", args->strategy, "Evolution strategy (" + known + ")")
+  cmd->add_option("--strategy", args->strategy,
+                  "Evolution strategy (" + comma_list(strategy_registry().names()) + ")")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->output,
                   "Output mesh (.vtk/.vtp with front_material, back_material and cell_error; .ply; "

@@ -32,9 +32,8 @@ MaterialId material_by_name_or_id(const Problem& problem, const std::string& key
     if (used == key.size() && id >= 0 && id < problem.material_count()) return id;
   } catch (const std::exception&) {
   }
-  std::string known;
-  for (const auto& name : problem.materials) known += (known.empty() ? "" : ", ") + name;
-  throw UsageError("--region: no material '" + key + "' (known: " + known + ")");
+  throw UsageError("--region: no material '" + key + "' (known: " + comma_list(problem.materials) +
+                   ")");
 }
 
 Reconstruction regions_reconstruction(const Problem& problem,
@@ -74,13 +73,10 @@ void check_mesh_fits(const Problem& problem, const Reconstruction& r, const Scor
         throw InputError(args.mesh + ": a face names material " + std::to_string(m) + ", but " +
                          args.fractions + " has " + std::to_string(problem.material_count()) +
                          " materials");
-  if (!r.materials.empty() && r.materials != problem.materials) {
-    std::string mesh_names, names;
-    for (const auto& n : r.materials) mesh_names += (mesh_names.empty() ? "" : ", ") + n;
-    for (const auto& n : problem.materials) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(args.mesh + ": its materials (" + mesh_names + ") are not those of " +
-                     args.fractions + " (" + names + ")");
-  }
+  if (!r.materials.empty() && r.materials != problem.materials)
+    throw InputError(args.mesh + ": its materials (" + comma_list(r.materials) +
+                     ") are not those of " + args.fractions + " (" + comma_list(problem.materials) +
+                     ")");
 }
 
 void run_score(const ScoreArguments& args) {

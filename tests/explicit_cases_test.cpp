@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "case_test_name.h"
 #include "vamir/cases.h"
 #include "vamir/mesh/explicit_strategy.h"
 #include "vamir/mesh/seed_mesh.h"
@@ -35,12 +36,7 @@ TEST_P(ExplicitCase, ReachesHalfAPercentAndStaysClosed) {
 INSTANTIATE_TEST_SUITE_P(PaperCases, ExplicitCase,
                          testing::Values("sphere-box", "spheres", "heightfield", "swirler",
                                          "bubble"),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return case_test_name(info.param); });
 
 }  // namespace
 }  // namespace vamir

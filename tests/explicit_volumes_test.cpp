@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "case_test_name.h"
 #include "vamir/cases.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/seed_mesh.h"
@@ -43,12 +44,7 @@ INSTANTIATE_TEST_SUITE_P(EveryCase, ExplicitVolumes,
                                            VolumeCase{"letter-a", 20}, VolumeCase{"junction", 20},
                                            VolumeCase{"heightfield", 16}, VolumeCase{"swirler", 12},
                                            VolumeCase{"bubble", 10}, VolumeCase{"voronoi", 8}),
-                         [](const auto& info) {
-                           std::string name = info.param.name;
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+                         [](const auto& info) { return case_test_name(info.param.name); });
 
 }  // namespace
 }  // namespace vamir

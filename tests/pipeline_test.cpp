@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "case_test_name.h"
 #include "vamir/cases.h"
 #include "vamir/mesh/region_surfaces.h"
 #include "vamir/mesh/seed_mesh.h"
@@ -56,16 +57,13 @@ TEST_P(Pipeline, MetricOfSeedMeshEqualsSubcellCounts) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCase, Pipeline,
-                         testing::Values(PipelineCase{"sphere-box", 16}, PipelineCase{"spheres", 16},
-                                         PipelineCase{"letter-a", 20}, PipelineCase{"junction", 20},
-                                         PipelineCase{"heightfield", 24}, PipelineCase{"swirler", 24},
-                                         PipelineCase{"bubble", 16}, PipelineCase{"voronoi", 10}),
-                         [](const auto& info) {
-                           std::string name = info.param.name;
-                           for (char& ch : name)
-                             if (ch == '-') ch = '_';
-                           return name;
-                         });
+                         testing::Values(PipelineCase{"sphere-box", 16},
+                                         PipelineCase{"spheres", 16}, PipelineCase{"letter-a", 20},
+                                         PipelineCase{"junction", 20},
+                                         PipelineCase{"heightfield", 24},
+                                         PipelineCase{"swirler", 24}, PipelineCase{"bubble", 16},
+                                         PipelineCase{"voronoi", 10}),
+                         [](const auto& info) { return case_test_name(info.param.name); });
 
 TEST(PipelineTopology, SphereBoxAndSpheresHaveTheModelsComponents) {
   for (const char* name : {"sphere-box", "spheres"}) {

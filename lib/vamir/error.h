@@ -3,6 +3,7 @@
 // these, with a full sentence naming what was wrong and where, and the CLI maps them to exit codes.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vamir {
 
@@ -18,5 +19,12 @@ class UsageError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+/// `items` joined by ", ", for the lists of known names in messages.
+inline std::string comma_list(const std::vector<std::string>& items) {
+  std::string list;
+  for (const std::string& item : items) list += (list.empty() ? "" : ", ") + item;
+  return list;
+}
 
 }  // namespace vamir

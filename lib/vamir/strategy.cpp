@@ -14,8 +14,7 @@ std::unique_ptr<Strategy> StrategyRegistry::create(const std::string& name,
                                                    const EvolutionParameters& parameters) const {
   for (const auto& [known, factory] : entries_)
     if (known == name) return factory(parameters);
-  std::string list;
-  for (const auto& known : names()) list += (list.empty() ? "" : ", ") + known;
+  const std::string list = comma_list(names());
   throw UsageError("Unknown strategy '" + name + "' (known: " + (list.empty() ? "none" : list) +
                    ").");
 }
