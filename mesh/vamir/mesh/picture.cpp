@@ -20,9 +20,7 @@ static_assert(sizeof(Rgb) == 3, "Image::pixels is handed to libpng as packed RGB
 
 /// How far the grid lines darken what lies under them: faint, so regions stay readable.
 constexpr double grid_line_strength = 0.22;
-/// The share of the error colour in a highlighted cell's fill; the material colour keeps the rest,
-/// so regions stay distinguishable under the pseudocolor.
-// Cells the error colouring leaves out (pure and exact): a grey outside the blue-to-red map.
+/// Cells the error colouring leaves out (pure and exact): a grey outside the blue-to-red map.
 constexpr Rgb error_free_color{226, 226, 226};
 
 constexpr std::array<Rgb, 10> tableau10 = {{{78, 121, 167},
