@@ -245,7 +245,7 @@ TEST(Picture, GridLinesAreFaint) {
   EXPECT_EQ(image.defect_pixels, 0);
 }
 
-TEST(Picture, CellErrorBlendsPseudocolorIntoMixedAndWrongCells) {
+TEST(Picture, CellErrorColoursMixedAndWrongCellsAndGreysExactOnes) {
   const Problem problem = square_problem();
   std::vector<double> error(16, 0.0);
   error[problem.grid.index({1, 2, 0})] = 0.5;   // mixed: half of material 1
