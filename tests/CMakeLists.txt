@@ -51,6 +51,10 @@ set_tests_properties(cli_formats_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_reconstruct_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_reconstruct_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_reconstruct_test PROPERTIES LABELS e2e TIMEOUT 600)
 
+# Every generated case through every strategy reproduces its recorded mesh byte for byte.
+add_test(NAME reproduction_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduction_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(reproduction_test PROPERTIES LABELS e2e TIMEOUT 600)
+
 # Fraction files read back by VTK itself, and VTK's files read by vamir, in Debian's Python.
 add_executable(fraction_io_roundtrip_tool fraction_io_roundtrip_tool.cpp)
 target_link_libraries(fraction_io_roundtrip_tool PRIVATE vamir_io nlohmann_json::nlohmann_json)
