@@ -16,12 +16,12 @@
 #include "input.h"
 #include "report.h"
 #include "strategies.h"
-#include "vamir/compare.h"
+#include "vamir/strategy/compare.h"
 #include "vamir/error.h"
-#include "vamir/fraction_io.h"
-#include "vamir/mesh/chart.h"
-#include "vamir/mesh/picture.h"
-#include "vamir/mesh/region_surfaces.h"
+#include "vamir/io/fraction_io.h"
+#include "vamir/picture/chart.h"
+#include "vamir/picture/picture.h"
+#include "vamir/analysis/region_surfaces.h"
 
 namespace vamir::cli {
 namespace {

@@ -3,7 +3,7 @@
 // cap and tolerance that default to each strategy's own values when not given.
 #include <CLI/CLI.hpp>
 
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::cli {
 

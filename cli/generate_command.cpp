@@ -9,8 +9,8 @@
 
 #include "commands.h"
 #include "input.h"
-#include "vamir/cases.h"
-#include "vamir/fraction_io.h"
+#include "vamir/cases/cases.h"
+#include "vamir/io/fraction_io.h"
 
 namespace vamir::cli {
 namespace {

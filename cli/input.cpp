@@ -6,7 +6,7 @@
 
 #include "vamir/error.h"
 #include "vamir/levelset/vdb_fractions.h"
-#include "vamir/npy_io.h"
+#include "vamir/io/npy_io.h"
 
 namespace vamir::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "vamir/fraction_io.h"
+#include "vamir/io/fraction_io.h"
 #include "vamir/problem.h"
 
 namespace vamir::cli {

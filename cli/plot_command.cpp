@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "vamir/error.h"
-#include "vamir/mesh/plot.h"
+#include "vamir/picture/plot.h"
 
 namespace vamir::cli {
 namespace {

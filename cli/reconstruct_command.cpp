@@ -21,14 +21,14 @@
 #include "strategies.h"
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
-#include "vamir/field_interpolation.h"
-#include "vamir/mesh/picture.h"
-#include "vamir/mesh/render3d.h"
-#include "vamir/mesh/seed_mesh.h"
-#include "vamir/mesh/split_regions.h"
-#include "vamir/reconstruction_io.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/meshio/field_interpolation.h"
+#include "vamir/picture/picture.h"
+#include "vamir/picture/render3d.h"
+#include "vamir/topology/seed_mesh.h"
+#include "vamir/analysis/split_regions.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir::cli {
 namespace {

@@ -12,12 +12,12 @@
 #include "commands.h"
 #include "input.h"
 #include "vamir/error.h"
-#include "vamir/field_interpolation.h"
-#include "vamir/mesh/fraction_picture.h"
-#include "vamir/mesh/picture.h"
-#include "vamir/mesh/render3d.h"
-#include "vamir/reconstruction_io.h"
-#include "vamir/score.h"
+#include "vamir/meshio/field_interpolation.h"
+#include "vamir/picture/fraction_picture.h"
+#include "vamir/picture/picture.h"
+#include "vamir/picture/render3d.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
 
 namespace vamir::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "vamir/problem.h"
-#include "vamir/score.h"
+#include "vamir/metric/score.h"
 
 namespace vamir::cli {
 

@@ -8,9 +8,9 @@
 #include "input.h"
 #include "report.h"
 #include "vamir/error.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/reconstruction_io.h"
-#include "vamir/score.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
 
 namespace vamir::cli {
 namespace {

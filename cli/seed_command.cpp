@@ -9,11 +9,11 @@
 #include "commands.h"
 #include "input.h"
 #include "vamir/error.h"
-#include "vamir/fraction_io.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/mesh/seed_mesh.h"
-#include "vamir/reconstruction_io.h"
-#include "vamir/seed.h"
+#include "vamir/io/fraction_io.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/topology/seed_mesh.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir::cli {
 namespace {

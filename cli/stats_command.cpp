@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "vamir/mesh/interface_stats.h"
-#include "vamir/reconstruction_io.h"
+#include "vamir/analysis/interface_stats.h"
+#include "vamir/meshio/reconstruction_io.h"
 
 namespace vamir::cli {
 namespace {

@@ -1,9 +1,9 @@
 #include "strategies.h"
 
-#include "vamir/baseline_isosurface.h"
-#include "vamir/baseline_plic.h"
+#include "vamir/baselines/isosurface.h"
+#include "vamir/baselines/plic.h"
 #include "vamir/levelset/levelset_strategy.h"
-#include "vamir/mesh/baseline_discrete.h"
+#include "vamir/baselines/discrete.h"
 #include "vamir/mesh/explicit_strategy.h"
 
 namespace vamir::cli {

@@ -3,7 +3,7 @@
 // baselines, registered by explicit calls.
 #include <string>
 
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::cli {
 

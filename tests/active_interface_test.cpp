@@ -9,12 +9,12 @@
 #include <cmath>
 #include <functional>
 
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 #include "vamir/mesh/interface_mesh.h"
-#include "vamir/mesh/seed_mesh.h"
+#include "vamir/topology/seed_mesh.h"
 #include "vamir/mesh/subdivision.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 #include "volume_checks.h"
 
 namespace vamir::mesh {

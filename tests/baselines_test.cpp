@@ -8,16 +8,16 @@
 #include <functional>
 #include <set>
 
-#include "vamir/baseline_isosurface.h"
-#include "vamir/baseline_plic.h"
-#include "vamir/cases.h"
-#include "vamir/cases_measure.h"
-#include "vamir/compare.h"
+#include "vamir/baselines/isosurface.h"
+#include "vamir/baselines/plic.h"
+#include "vamir/cases/cases.h"
+#include "vamir/cases/measure.h"
+#include "vamir/strategy/compare.h"
 #include "vamir/error.h"
 #include "vamir/limits.h"
-#include "vamir/mesh/baseline_discrete.h"
+#include "vamir/baselines/discrete.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/score.h"
+#include "vamir/metric/score.h"
 
 using namespace vamir;
 

@@ -1,5 +1,5 @@
 // Discretized case tables (paper section 4).
-#include "vamir/case_table.h"
+#include "vamir/topology/case_table.h"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>

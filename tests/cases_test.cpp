@@ -1,6 +1,6 @@
 // The analytic cases and their exact building blocks: totals against closed forms computed here
 // independently of the generators, validity, sizes, names, determinism and refusals.
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -11,9 +11,9 @@
 #include <random>
 #include <set>
 
-#include "vamir/cases_measure.h"
-#include "vamir/cases_models.h"
-#include "vamir/cases_polytope.h"
+#include "vamir/cases/measure.h"
+#include "vamir/cases/models.h"
+#include "vamir/cases/polytope.h"
 #include "vamir/error.h"
 #include "vamir/limits.h"
 #include "vamir/validate.h"

@@ -1,5 +1,5 @@
 // Exact clipping of tetrahedra and triangles against grid cells, checked against closed forms.
-#include "vamir/clip.h"
+#include "vamir/geometry/clip.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <numeric>
 #include <random>
 
-#include "vamir/axis_split.h"
+#include "vamir/geometry/detail/axis_split.h"
 
 using namespace vamir;
 

@@ -1,5 +1,5 @@
 // The discretized boundary method and its quenched Potts model (paper section 3.3).
-#include "vamir/discrete_boundary.h"
+#include "vamir/topology/discrete_boundary.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -11,7 +11,7 @@
 #include <random>
 
 #include "topology_shapes.h"
-#include "vamir/subcell_placement.h"
+#include "vamir/topology/subcell_placement.h"
 
 using namespace vamir;
 using namespace vamir::testing;

@@ -8,11 +8,11 @@
 #include <string>
 
 #include "case_test_name.h"
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/mesh/seed_mesh.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/topology/seed_mesh.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir {
 namespace {

@@ -11,16 +11,16 @@
 #include <fstream>
 
 #include "block_meshes.h"
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 #include "vamir/error.h"
-#include "vamir/field_interpolation.h"
-#include "vamir/fraction_io.h"
+#include "vamir/meshio/field_interpolation.h"
+#include "vamir/io/fraction_io.h"
 #include "vamir/levelset/vdb_fractions.h"
 #include "vamir/limits.h"
-#include "vamir/mesh/split_regions.h"
-#include "vamir/npy_io.h"
-#include "vamir/reconstruction_io.h"
-#include "vamir/score.h"
+#include "vamir/analysis/split_regions.h"
+#include "vamir/io/npy_io.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
 
 using namespace vamir;
 namespace fs = std::filesystem;

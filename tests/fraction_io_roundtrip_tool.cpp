@@ -7,7 +7,7 @@
 #include <string>
 
 #include "vamir/error.h"
-#include "vamir/fraction_io.h"
+#include "vamir/io/fraction_io.h"
 
 using namespace vamir;
 

@@ -1,6 +1,6 @@
 // Fraction files: round trips through every format and layout, files written by hand in the forms
 // other tools produce, and malformed or truncated files that must fail cleanly.
-#include "vamir/fraction_io.h"
+#include "vamir/io/fraction_io.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

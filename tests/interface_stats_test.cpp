@@ -1,6 +1,6 @@
 // Interface statistics on meshes of known area, volume and curvature: planes between blocks,
 // finely triangulated spheres and regular polygons.
-#include "vamir/mesh/interface_stats.h"
+#include "vamir/analysis/interface_stats.h"
 
 #include <gtest/gtest.h>
 

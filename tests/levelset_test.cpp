@@ -18,8 +18,8 @@
 
 #include "vamir/error.h"
 #include "vamir/levelset/voxel_lattice.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/score.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/metric/score.h"
 
 using namespace vamir;
 using namespace vamir::levelset;

@@ -1,5 +1,5 @@
 // 2D pictures: region fill by winding, interface and grid lines, error pseudocolor, PNG output.
-#include "vamir/mesh/picture.h"
+#include "vamir/picture/picture.h"
 
 #include <gtest/gtest.h>
 #include <png.h>

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "case_test_name.h"
-#include "vamir/cases.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/mesh/seed_mesh.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/cases/cases.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/topology/seed_mesh.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 using namespace vamir;
 

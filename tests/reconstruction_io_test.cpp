@@ -1,6 +1,6 @@
 // Reconstruction files and region files: round trips in every format, region readers on
 // hand-written cubes, and malformed, truncated and corrupted input.
-#include "vamir/reconstruction_io.h"
+#include "vamir/meshio/reconstruction_io.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "reconstruction_samples.h"
-#include "vamir/base64.h"
+#include "vamir/io/detail/base64.h"
 #include "vamir/error.h"
 
 using namespace vamir;

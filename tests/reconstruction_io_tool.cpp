@@ -11,7 +11,7 @@
 
 #include "reconstruction_samples.h"
 #include "vamir/error.h"
-#include "vamir/reconstruction_io.h"
+#include "vamir/meshio/reconstruction_io.h"
 
 using namespace vamir;
 using namespace vamir::samples;

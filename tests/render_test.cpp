@@ -9,9 +9,9 @@
 
 #include "block_meshes.h"
 #include "vamir/error.h"
-#include "vamir/mesh/fraction_picture.h"
-#include "vamir/mesh/plot.h"
-#include "vamir/mesh/render3d.h"
+#include "vamir/picture/fraction_picture.h"
+#include "vamir/picture/plot.h"
+#include "vamir/picture/render3d.h"
 
 using namespace vamir;
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 // The metric: exact region volumes from faces alone, and the figures derived from them, checked
 // against closed forms and against the independent path of clipped tetrahedra.
-#include "vamir/score.h"
+#include "vamir/metric/score.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -11,7 +11,7 @@
 #include <numeric>
 #include <random>
 
-#include "vamir/clip.h"
+#include "vamir/geometry/clip.h"
 #include "vamir/error.h"
 
 using namespace vamir;

@@ -1,5 +1,5 @@
 // The seed interface mesh and the per-material region surfaces, on hand-built Seeds.
-#include "vamir/mesh/seed_mesh.h"
+#include "vamir/topology/seed_mesh.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "vamir/error.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/score.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/metric/score.h"
 
 using namespace vamir;
 

@@ -1,5 +1,5 @@
 // The topology pipeline and the Seed (paper sections 3 and 4).
-#include "vamir/seed.h"
+#include "vamir/topology/seed.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -8,10 +8,10 @@
 #include <map>
 
 #include "topology_shapes.h"
-#include "vamir/cases.h"
-#include "vamir/discrete_boundary.h"
+#include "vamir/cases/cases.h"
+#include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
-#include "vamir/marching.h"
+#include "vamir/topology/marching.h"
 
 using namespace vamir;
 using namespace vamir::testing;

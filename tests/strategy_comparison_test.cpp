@@ -5,12 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "vamir/cases.h"
-#include "vamir/compare.h"
+#include "vamir/cases/cases.h"
+#include "vamir/strategy/compare.h"
 #include "vamir/levelset/levelset_strategy.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/score.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/metric/score.h"
 
 namespace vamir {
 namespace {

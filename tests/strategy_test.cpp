@@ -1,5 +1,5 @@
 // The strategy registry: names to factories, unknown names rejected with the known ones listed.
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "vamir/problem.h"
-#include "vamir/seed.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir::testing {
 

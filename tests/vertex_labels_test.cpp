@@ -1,5 +1,5 @@
 // The partial vertex labeling of rule-based marching (paper section 3.2).
-#include "vamir/vertex_labels.h"
+#include "vamir/topology/vertex_labels.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "vamir/mesh/active_interface.h"
-#include "vamir/score.h"
+#include "vamir/metric/score.h"
 
 namespace vamir::testing {
 

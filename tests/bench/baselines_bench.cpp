@@ -5,12 +5,12 @@
 
 #include <map>
 
-#include "vamir/baseline_isosurface.h"
-#include "vamir/baseline_plic.h"
-#include "vamir/cases.h"
-#include "vamir/mesh/baseline_discrete.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/baselines/isosurface.h"
+#include "vamir/baselines/plic.h"
+#include "vamir/cases/cases.h"
+#include "vamir/baselines/discrete.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 using namespace vamir;
 

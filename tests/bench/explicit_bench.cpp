@@ -8,12 +8,12 @@
 #include <map>
 #include <string>
 
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/mesh/seed_mesh.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/topology/seed_mesh.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 using namespace vamir;
 

@@ -7,11 +7,11 @@
 #include <chrono>
 #include <string>
 
-#include "vamir/cases.h"
+#include "vamir/cases/cases.h"
 #include "vamir/levelset/levelset_strategy.h"
-#include "vamir/mesh/region_surfaces.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
 
 using namespace vamir;
 using namespace vamir::levelset;

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <random>
 
-#include "vamir/clip.h"
-#include "vamir/score.h"
+#include "vamir/geometry/clip.h"
+#include "vamir/metric/score.h"
 
 using namespace vamir;
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <string>
 
-#include "vamir/cases.h"
-#include "vamir/seed.h"
+#include "vamir/cases/cases.h"
+#include "vamir/topology/seed.h"
 
 using namespace vamir;
 

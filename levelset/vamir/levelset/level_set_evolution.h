@@ -27,9 +27,9 @@
 #include "vamir/levelset/levelset_options.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
-#include "vamir/score.h"
-#include "vamir/seed.h"
-#include "vamir/strategy.h"
+#include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::levelset {
 

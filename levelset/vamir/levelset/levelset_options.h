@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::levelset {
 

@@ -4,7 +4,7 @@
 // interface mesh, behind the Strategy interface under the name "levelset".
 #include "vamir/levelset/level_set_evolution.h"
 #include "vamir/levelset/levelset_options.h"
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::levelset {
 

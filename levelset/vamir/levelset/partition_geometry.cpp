@@ -8,7 +8,7 @@
 #include <iterator>
 #include <utility>
 
-#include "vamir/clip.h"
+#include "vamir/geometry/clip.h"
 
 namespace vamir::levelset::detail {
 namespace {

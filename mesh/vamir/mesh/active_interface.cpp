@@ -14,7 +14,7 @@
 #include <string>
 #include <tuple>
 
-#include "vamir/clip.h"
+#include "vamir/geometry/clip.h"
 #include "vamir/error.h"
 #include "vamir/fractions.h"
 #include "vamir/mesh/interface_mesh.h"

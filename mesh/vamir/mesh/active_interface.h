@@ -68,8 +68,8 @@
 
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
-#include "vamir/score.h"
-#include "vamir/strategy.h"
+#include "vamir/metric/score.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::mesh {
 

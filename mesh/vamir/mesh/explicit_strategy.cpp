@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "vamir/error.h"
-#include "vamir/mesh/seed_mesh.h"
+#include "vamir/topology/seed_mesh.h"
 
 namespace vamir::mesh {
 namespace {

@@ -2,7 +2,7 @@
 // The explicit strategy: the seed mesh (section 4) evolved by the volume-adaptive active
 // interface (section 5), behind the Strategy interface under the name "explicit".
 #include "vamir/mesh/active_interface.h"
-#include "vamir/strategy.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::mesh {
 

@@ -19,7 +19,7 @@
 
 #include "vamir/fractions.h"
 #include "vamir/levelset/voxel_lattice.h"
-#include "vamir/seed.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir::levelset::detail {
 

@@ -1,0 +1,29 @@
+#pragma once
+// VTK XML files: ImageData (.vti) and RectilinearGrid (.vtr) with cell data.
+#include <ostream>
+#include <string>
+#include <string_view>
+
+#include "vamir/io/detail/vtk_dataset.h"
+
+namespace vamir {
+
+/// True when `bytes` starts (after a byte-order mark and blanks) with `<?xml` or `<VTKFile`.
+bool is_vtk_xml(std::string_view bytes);
+
+/// Reads the grid and every numeric CellData array of a single-piece ImageData or
+/// RectilinearGrid: ascii, inline base64 binary, appended raw or base64 data; UInt32 or UInt64
+/// headers; either byte order; uncompressed or vtkZLibDataCompressor. String arrays, point data
+/// and dataset field data are ignored.
+/// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.
+VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source);
+
+enum class XmlDataset { image_data, rectilinear_grid };
+enum class XmlEncoding { ascii, base64, raw_appended };
+
+/// Writes Float64 arrays, little-endian, header_type UInt64, uncompressed. image_data requires a
+/// uniform grid (the caller checks).
+void write_vtk_xml(const VtkCellDataOut& data, XmlDataset dataset, XmlEncoding encoding,
+                   std::ostream& out);
+
+}  // namespace vamir

@@ -1,0 +1,717 @@
+#include "vamir/metric/score.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vamir/geometry/detail/axis_split.h"
+#include "vamir/error.h"
+#include "vamir/limits.h"
+
+namespace vamir {
+namespace {
+
+using detail::Polygon;
+using detail::Segment;
+using detail::Side;
+
+// Fixed work units, so that every sum runs in the same order whatever the thread count.
+constexpr std::size_t faces_per_chunk = 4096;
+constexpr std::int64_t columns_per_block = 256;
+constexpr std::size_t vertices_per_block = 16384;
+
+// ---------------------------------------------------------------------------------------------
+// Region volumes by the divergence theorem (DESIGN: "The metric"). For a closed region R with
+// outward normals, the indicator is 1_R(x, z) = sum over faces f above x of sign(n_z(f)) [z <
+// T_f(x)] (T_f the face's height over the footprint point x; the last grid axis is "z"). So the
+// volume of R in cell (column, layer k) is the sum over faces of the signed projected integral of
+// clamp(T_f - z_k, 0, dz_k): each face's projection is clipped to the column footprints, and in
+// each column the layers the face passes through get the exact integral of a linear function
+// over the clipped polygon (segment in 2D), while every layer wholly below it gets dz_k times its
+// signed projected area, accumulated once per column and swept down at the end.
+// ---------------------------------------------------------------------------------------------
+
+// The cells as columns along the last axis: cell = column + columns * layer.
+struct Columns {
+  int axis = 2;  // the projection axis: z in 3D, y in 2D
+  std::int64_t count = 0;
+  int layers = 0;
+};
+
+Columns columns_of(const Grid& grid) {
+  const CellCoord n = grid.cells();
+  if (grid.dimension == 2) return {1, n[0], n[1]};
+  return {2, std::int64_t(n[0]) * n[1], n[2]};
+}
+
+// One face's share in one column, added to its back material and subtracted from its front
+// material (the normal points out of the back region; the outside, -1, is not recorded). A
+// `partial` value is the volume in the layer; a `below` value is a signed projected area, to be
+// multiplied by the width of every layer 0..layer.
+struct Contribution {
+  enum Kind : std::uint8_t { partial, below };
+  std::uint32_t column;
+  std::uint16_t layer;
+  Kind kind;
+  MaterialId back, front;
+  double value;
+};
+
+class FaceSink {
+ public:
+  FaceSink(std::vector<Contribution>& out, MaterialId back, MaterialId front)
+      : out_(out), back_(back), front_(front) {}
+
+  void partial(std::int64_t column, int layer, double volume) {
+    emit(Contribution::partial, column, layer, volume);
+  }
+  void below(std::int64_t column, int layer, double area) {
+    emit(Contribution::below, column, layer, area);
+  }
+
+ private:
+  void emit(Contribution::Kind kind, std::int64_t column, int layer, double value) {
+    out_.push_back({std::uint32_t(column), std::uint16_t(layer), kind, back_, front_, value});
+  }
+
+  std::vector<Contribution>& out_;
+  MaterialId back_, front_;
+};
+
+// Signed projected measure of a piece on the footprint plane: for a polygon its area in (x, y),
+// positive when counter-clockwise (the outward normal points up); for a segment p -> q its extent
+// p.x - q.x, positive when the normal (q.y - p.y, p.x - q.x) points up.
+double projected_measure(const Polygon& p) {
+  double sum = 0;
+  const double ox = p.point[0][0], oy = p.point[0][1];
+  for (int i = 1; i + 1 < p.size; ++i) {
+    const double ax = p.point[i][0] - ox, ay = p.point[i][1] - oy;
+    const double bx = p.point[i + 1][0] - ox, by = p.point[i + 1][1] - oy;
+    sum += ax * by - ay * bx;
+  }
+  return sum / 2;
+}
+
+double projected_measure(const Segment& s) { return s.a.x - s.b.x; }
+
+// The signed projected integral of (height - level) over the piece: the height is linear, so over
+// each fan triangle (each segment) it is the measure times the mean of the vertex values.
+double height_moment(const Polygon& p, int axis, double level) {
+  double sum = 0;
+  const double ox = p.point[0][0], oy = p.point[0][1];
+  const double h0 = p.point[0][axis] - level;
+  for (int i = 1; i + 1 < p.size; ++i) {
+    const double ax = p.point[i][0] - ox, ay = p.point[i][1] - oy;
+    const double bx = p.point[i + 1][0] - ox, by = p.point[i + 1][1] - oy;
+    sum += (ax * by - ay * bx) * (h0 + (p.point[i][axis] - level) + (p.point[i + 1][axis] - level));
+  }
+  return sum / 6;
+}
+
+double height_moment(const Segment& s, int axis, double level) {
+  return (s.a.x - s.b.x) * ((s.a[axis] - level) + (s.b[axis] - level)) / 2;
+}
+
+// The contributions of one piece lying over one column footprint: the exact integral of
+// clamp(height - z_k, 0, dz_k) for the layers it passes through (parts above the grid's top fill
+// the layers below them, parts below its bottom reach no cell), and a `below` record for the
+// layers wholly beneath it.
+template <class Piece>
+void add_column_piece(const Grid& grid, const Columns& columns, const Piece& piece,
+                      std::int64_t column, FaceSink& sink) {
+  const int axis = columns.axis;
+  const auto& z = grid.nodes[axis];
+  const auto [lo, hi] = extent(piece, axis);
+  if (!(hi > z.front())) return;
+  Piece lower, spare[2];
+  int free_slot = 0;
+  const Piece* rest = &piece;
+  int first = 0;
+  if (lo < z.front()) {
+    Piece& upper = spare[free_slot];
+    if (split(piece, axis, z.front(), lower, upper) == Side::both) {
+      rest = &upper;
+      free_slot ^= 1;
+    }
+  } else {
+    first = detail::locate(grid, axis, lo);
+    if (first > 0) sink.below(column, first - 1, projected_measure(piece));
+  }
+  const int last =
+      hi >= z.back() ? columns.layers - 1 : detail::cell_span(grid, axis, z[first], hi).second;
+  for (int k = first; k <= last; ++k) {
+    const double dz = z[k + 1] - z[k];
+    double value = 0;
+    Side side = Side::below;
+    if (k < last || hi > z.back()) {
+      Piece& upper = spare[free_slot];
+      side = split(*rest, axis, z[k + 1], lower, upper);
+      if (side == Side::both) {
+        value = height_moment(lower, axis, z[k]) + dz * projected_measure(upper);
+        rest = &upper;
+        free_slot ^= 1;
+      } else if (side == Side::above) {
+        value = dz * projected_measure(*rest);
+      }
+    }
+    if (side == Side::below) value = height_moment(*rest, axis, z[k]);
+    if (value != 0) sink.partial(column, k, value);
+    if (side == Side::below) return;
+  }
+}
+
+void add_triangle(const Grid& grid, const Columns& columns, const Vec3& a, const Vec3& b,
+                  const Vec3& c, FaceSink& sink) {
+  const Vec3 ab = b - a, ac = c - a;
+  if (ab.x * ac.y - ab.y * ac.x == 0) return;  // vertical: n_z = 0 bounds no volume
+  Polygon triangle;
+  triangle.push(a);
+  triangle.push(b);
+  triangle.push(c);
+  const std::int64_t nx = grid.cells()[0];
+  detail::slice(grid, 0, triangle, [&](const Polygon& strip, int i) {
+    detail::slice(grid, 1, strip, [&](const Polygon& piece, int j) {
+      add_column_piece(grid, columns, piece, i + nx * j, sink);
+    });
+  });
+}
+
+void add_segment(const Grid& grid, const Columns& columns, const Vec3& p, const Vec3& q,
+                 FaceSink& sink) {
+  if (p.x == q.x) return;  // vertical: no volume
+  const Segment segment{{p.x, p.y, 0}, {q.x, q.y, 0}};
+  detail::slice(grid, 0, segment, [&](const Segment& piece, int i) {
+    add_column_piece(grid, columns, piece, i, sink);
+  });
+}
+
+std::vector<Contribution> face_contributions(const Grid& grid, const Columns& columns,
+                                             const Reconstruction& r, std::size_t begin,
+                                             std::size_t end) {
+  std::vector<Contribution> out;
+  out.reserve(3 * (end - begin));
+  for (std::size_t f = begin; f < end; ++f) {
+    const Face& face = r.faces[f];
+    if (face.front == face.back) continue;
+    FaceSink sink(out, face.back, face.front);
+    const Vec3& a = r.points[face.vertex[0]];
+    const Vec3& b = r.points[face.vertex[1]];
+    if (grid.dimension == 2)
+      add_segment(grid, columns, a, b, sink);
+    else
+      add_triangle(grid, columns, a, b, r.points[face.vertex[2]], sink);
+  }
+  return out;
+}
+
+// Contributions grouped by column, in face order within a column.
+struct ByColumn {
+  std::vector<std::int64_t> start;  // columns.count + 1 offsets
+  std::vector<Contribution> items;
+};
+
+ByColumn group_by_column(std::int64_t column_count,
+                         std::vector<std::vector<Contribution>>& chunks) {
+  ByColumn g;
+  g.start.assign(column_count + 1, 0);
+  for (const auto& chunk : chunks)
+    for (const auto& c : chunk) ++g.start[c.column + 1];
+  for (std::int64_t i = 0; i < column_count; ++i) g.start[i + 1] += g.start[i];
+  g.items.resize(g.start.back());
+  std::vector<std::int64_t> cursor(g.start.begin(), g.start.end() - 1);
+  for (auto& chunk : chunks) {
+    for (const auto& c : chunk) g.items[cursor[c.column]++] = c;
+    std::vector<Contribution>().swap(chunk);
+  }
+  return g;
+}
+
+// Resolves one column: for each material in it (in increasing order), the partial volumes plus
+// the accumulated projected area above each layer times its width, swept from the top down;
+// calls emit(cell, material, volume) for every nonzero volume. Each (cell, material) sum runs in
+// face order.
+class ColumnResolver {
+ public:
+  ColumnResolver(const Grid& grid, const Columns& columns, const ByColumn& records)
+      : z_(grid.nodes[columns.axis]), columns_(columns), records_(records) {}
+
+  template <class Emit>
+  void resolve(std::int64_t column, Emit&& emit) {
+    const Contribution* begin = records_.items.data() + records_.start[column];
+    const Contribution* end = records_.items.data() + records_.start[column + 1];
+    if (begin == end) return;
+    collect_materials(begin, end);
+    const std::size_t layers = columns_.layers;
+    for (const Contribution* r = begin; r != end; ++r) {
+      for (const auto& [m, sign] : {std::pair{r->back, 1.0}, std::pair{r->front, -1.0}}) {
+        if (m < 0) continue;
+        const std::size_t slot = slot_of(m);
+        double* layer =
+            (r->kind == Contribution::partial ? partial_ : below_).data() + slot * layers;
+        layer[r->layer] += sign * r->value;
+        top_[slot] = std::max(top_[slot], int(r->layer));
+      }
+    }
+    for (std::size_t slot = 0; slot < materials_.size(); ++slot) {
+      double* partial = partial_.data() + slot * layers;
+      double* below = below_.data() + slot * layers;
+      double area_above = 0;
+      for (int k = top_[slot]; k >= 0; --k) {
+        area_above += below[k];
+        const double v = partial[k] + area_above * (z_[k + 1] - z_[k]);
+        partial[k] = below[k] = 0;
+        if (v != 0) emit(column + columns_.count * k, materials_[slot], v);
+      }
+    }
+  }
+
+ private:
+  // The distinct materials of the column, sorted (usually two or three: a sorted insert each).
+  void collect_materials(const Contribution* begin, const Contribution* end) {
+    materials_.clear();
+    const auto insert = [&](MaterialId m) {
+      const auto at = std::lower_bound(materials_.begin(), materials_.end(), m);
+      if (at == materials_.end() || *at != m) materials_.insert(at, m);
+    };
+    for (const Contribution* r = begin; r != end; ++r) {
+      if (r != begin && r->back == r[-1].back && r->front == r[-1].front) continue;
+      if (r->back >= 0) insert(r->back);
+      if (r->front >= 0) insert(r->front);
+    }
+    const std::size_t size = materials_.size() * std::size_t(columns_.layers);
+    if (partial_.size() < size) {
+      partial_.resize(size, 0.0);
+      below_.resize(size, 0.0);
+    }
+    top_.assign(materials_.size(), -1);
+  }
+
+  std::size_t slot_of(MaterialId m) const {
+    return std::size_t(std::lower_bound(materials_.begin(), materials_.end(), m) -
+                       materials_.begin());
+  }
+
+  const std::vector<double>& z_;
+  const Columns& columns_;
+  const ByColumn& records_;
+  std::vector<MaterialId> materials_;
+  std::vector<int> top_;
+  std::vector<double> partial_, below_;  // per material slot, per layer; zero between columns
+};
+
+// Calls resolve(resolver, column) for every column, in parallel over fixed blocks of columns.
+template <class Resolve>
+void for_each_column(const Grid& grid, const Columns& columns, const ByColumn& records,
+                     Resolve&& resolve) {
+  const std::int64_t blocks = (columns.count + columns_per_block - 1) / columns_per_block;
+  tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, blocks), [&](const auto& range) {
+    ColumnResolver resolver(grid, columns, records);
+    for (std::int64_t column = range.begin() * columns_per_block;
+         column < std::min(columns.count, range.end() * columns_per_block); ++column)
+      resolve(resolver, column);
+  });
+}
+
+// Two passes over the columns, one counting and one writing the entries of every cell, so that
+// nothing but the result is allocated per cell. Columns own disjoint cells: no writes clash.
+RegionVolumes assemble(const Grid& grid, const Columns& columns,
+                       std::vector<std::vector<Contribution>>& chunks) {
+  const ByColumn records = group_by_column(columns.count, chunks);
+  RegionVolumes out;
+  auto& offsets = out.offsets_;
+  offsets.assign(grid.cell_count() + 1, 0);
+  for_each_column(grid, columns, records, [&](ColumnResolver& resolver, std::int64_t column) {
+    resolver.resolve(column, [&](std::int64_t cell, MaterialId, double) { ++offsets[cell + 1]; });
+  });
+  // offsets[c + 1] becomes the start of cell c; writing advances it to the end of c.
+  std::int64_t running = 0;
+  for (std::size_t c = 1; c < offsets.size(); ++c) running += std::exchange(offsets[c], running);
+  out.entries_.resize(running);
+  for_each_column(grid, columns, records, [&](ColumnResolver& resolver, std::int64_t column) {
+    resolver.resolve(column, [&](std::int64_t cell, MaterialId m, double v) {
+      out.entries_[offsets[cell + 1]++] = {m, v};
+    });
+  });
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks that always run.
+// ---------------------------------------------------------------------------------------------
+
+void check_reconstruction(const Grid& grid, const Reconstruction& r, int material_limit) {
+  if (r.dimension != grid.dimension)
+    throw UsageError("the reconstruction is " + std::to_string(r.dimension) + "D but the grid is " +
+                     std::to_string(grid.dimension) + "D");
+  const CellCoord n = grid.cells();
+  if (grid.cell_count() > max_cells || std::max({n[0], n[1], n[2]}) > max_cells_per_axis)
+    throw UsageError("the grid has more cells than the metric accepts (see limits.h)");
+  const int used = r.dimension == 2 ? 2 : 3;
+  for (std::size_t f = 0; f < r.faces.size(); ++f) {
+    const Face& face = r.faces[f];
+    for (int i = 0; i < used; ++i)
+      if (face.vertex[i] >= r.points.size())
+        throw UsageError("face " + std::to_string(f) + " names vertex " +
+                         std::to_string(face.vertex[i]) + " but the reconstruction has " +
+                         std::to_string(r.points.size()) + " vertices");
+    for (const MaterialId m : {face.front, face.back})
+      if (m < outside_material || m >= material_limit)
+        throw UsageError("face " + std::to_string(f) + " names material " + std::to_string(m) +
+                         "; the rule is -1 (outside) to " + std::to_string(material_limit - 1));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Open edges: each material's region, bounded by its faces oriented outward, is closed when every
+// edge (3D) or endpoint (2D) is used as often in each direction.
+// ---------------------------------------------------------------------------------------------
+
+struct Use {
+  std::uint32_t other;  // the edge's other vertex (3D); unused in 2D
+  MaterialId material;
+  int sign;
+};
+
+struct OpenBoundary {
+  std::int64_t count = 0;
+  double measure = 0;
+};
+
+// Uses bucketed by their lowest vertex (counting sort, face order kept within a bucket).
+struct UsesByVertex {
+  std::vector<std::int64_t> start;
+  std::vector<Use> items;
+};
+
+template <class ForEachUse>
+UsesByVertex bucket_uses(std::size_t vertex_count, ForEachUse&& for_each_use) {
+  UsesByVertex u;
+  u.start.assign(vertex_count + 1, 0);
+  for_each_use([&](std::uint32_t v, const Use&) { ++u.start[v + 1]; });
+  for (std::size_t v = 0; v < vertex_count; ++v) u.start[v + 1] += u.start[v];
+  u.items.resize(u.start.back());
+  std::vector<std::int64_t> cursor(u.start.begin(), u.start.end() - 1);
+  for_each_use([&](std::uint32_t v, const Use& use) { u.items[cursor[v]++] = use; });
+  return u;
+}
+
+// Calls use(lowest vertex, Use) for every directed use of an edge (3D) or endpoint (2D) by a
+// material's outward-oriented faces (a face is oriented outward for its back material).
+template <class Visit>
+void for_each_boundary_use(const Reconstruction& r, Visit&& use) {
+  for (const Face& face : r.faces) {
+    if (face.front == face.back) continue;
+    for (const auto& [m, orientation] : {std::pair{face.back, 1}, std::pair{face.front, -1}}) {
+      if (m < 0) continue;
+      if (r.dimension == 2) {
+        use(face.vertex[0], Use{0, m, orientation});
+        use(face.vertex[1], Use{0, m, -orientation});
+        continue;
+      }
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t a = face.vertex[i], b = face.vertex[i == 2 ? 0 : i + 1];
+        if (a < b)
+          use(a, Use{b, m, orientation});
+        else if (b < a)
+          use(b, Use{a, m, -orientation});  // a == b: a collapsed edge, closed by itself
+      }
+    }
+  }
+}
+
+bool by_edge(const Use& a, const Use& b) {
+  return a.other != b.other ? a.other < b.other : a.material < b.material;
+}
+
+OpenBoundary open_boundary(const Reconstruction& r) {
+  const UsesByVertex uses =
+      bucket_uses(r.points.size(), [&](auto&& visit) { for_each_boundary_use(r, visit); });
+  const std::size_t n = r.points.size();
+  const std::size_t blocks = (n + vertices_per_block - 1) / vertices_per_block;
+  std::vector<OpenBoundary> partial(blocks);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& range) {
+    std::vector<Use> local;
+    for (std::size_t block = range.begin(); block != range.end(); ++block) {
+      OpenBoundary& result = partial[block];
+      const std::size_t end = std::min(n, (block + 1) * vertices_per_block);
+      for (std::size_t v = block * vertices_per_block; v < end; ++v) {
+        local.assign(uses.items.begin() + uses.start[v], uses.items.begin() + uses.start[v + 1]);
+        std::sort(local.begin(), local.end(), by_edge);
+        // One edge (3D: one `other` vertex; 2D: the vertex itself, `other` being 0) at a time.
+        for (std::size_t i = 0; i < local.size();) {
+          std::size_t j = i;
+          bool open = false;
+          while (j < local.size() && local[j].other == local[i].other) {
+            const MaterialId m = local[j].material;
+            int net = 0;
+            for (; j < local.size() && local[j].other == local[i].other && local[j].material == m;
+                 ++j)
+              net += local[j].sign;
+            open |= net != 0;
+          }
+          if (open) {
+            ++result.count;
+            result.measure += r.dimension == 2 ? 1.0 : norm(r.points[local[i].other] - r.points[v]);
+          }
+          i = j;
+        }
+      }
+    }
+  });
+  OpenBoundary total;
+  for (const auto& p : partial) {
+    total.count += p.count;
+    total.measure += p.measure;
+  }
+  return total;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Per-cell errors.
+// ---------------------------------------------------------------------------------------------
+
+// max_i |reconstructed fraction - given fraction| and |sum of reconstructed fractions - 1|, merging
+// the two sorted sparse lists of the cell.
+std::pair<double, double> cell_errors(std::span<const MaterialFraction> given,
+                                      std::span<const MaterialFraction> volumes,
+                                      double cell_volume) {
+  double worst = 0, sum = 0;
+  std::size_t i = 0, j = 0;
+  while (i < given.size() || j < volumes.size()) {
+    const bool take_given =
+        j == volumes.size() || (i < given.size() && given[i].material <= volumes[j].material);
+    const bool take_volume =
+        i == given.size() || (j < volumes.size() && volumes[j].material <= given[i].material);
+    const double g = take_given ? given[i++].fraction : 0.0;
+    const double v = take_volume ? volumes[j++].fraction / cell_volume : 0.0;
+    worst = std::max(worst, std::abs(v - g));
+    sum += v;
+  }
+  return {worst, std::abs(sum - 1)};
+}
+
+// Neumaier's compensated sum: totals over millions of cells stay exact to a few ulps.
+class Sum {
+ public:
+  void add(double x) {
+    const double t = sum_ + x;
+    compensation_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+    sum_ = t;
+  }
+  void add(const Sum& other) {
+    add(other.sum_);
+    add(other.compensation_);
+  }
+  double value() const { return sum_ + compensation_; }
+
+ private:
+  double sum_ = 0, compensation_ = 0;
+};
+
+struct ErrorSums {
+  Sum mixed, all;
+  double max = 0, defect = 0;
+  CellIndex mixed_cells = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Smoothness.
+// ---------------------------------------------------------------------------------------------
+
+// A face's unit normal oriented from the lower to the higher of its two materials, so that
+// neighbours on the same interface agree; zero for a degenerate face.
+Vec3 oriented_normal(const Reconstruction& r, const Face& face) {
+  const Vec3& a = r.points[face.vertex[0]];
+  const Vec3& b = r.points[face.vertex[1]];
+  Vec3 n =
+      r.dimension == 2 ? Vec3{b.y - a.y, a.x - b.x, 0} : cross(b - a, r.points[face.vertex[2]] - a);
+  const double length = norm(n);
+  if (!(length > 0)) return {};
+  n *= 1 / length;
+  return face.front > face.back ? n : -n;
+}
+
+struct Incidence {
+  std::uint32_t other;  // 3D: the edge's other vertex; 2D: 0
+  std::int64_t pair;    // the two materials
+  std::uint32_t face;
+};
+
+}  // namespace
+
+double RegionVolumes::of(CellIndex c, MaterialId m) const {
+  for (const auto& e : cell(c))
+    if (e.material == m) return e.fraction;
+  return 0;
+}
+
+RegionVolumes region_volumes(const Grid& grid, const Reconstruction& reconstruction) {
+  check_reconstruction(grid, reconstruction, int(max_materials));
+  const Columns columns = columns_of(grid);
+  const std::size_t chunk_count =
+      (reconstruction.faces.size() + faces_per_chunk - 1) / faces_per_chunk;
+  std::vector<std::vector<Contribution>> chunks(chunk_count);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_count), [&](const auto& range) {
+    for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
+      chunks[chunk] =
+          face_contributions(grid, columns, reconstruction, chunk * faces_per_chunk,
+                             std::min(reconstruction.faces.size(), (chunk + 1) * faces_per_chunk));
+  });
+  return assemble(grid, columns, chunks);
+}
+
+Score score(const Problem& problem, const Reconstruction& reconstruction) {
+  check_reconstruction(problem.grid, reconstruction, problem.material_count());
+  return score(problem, reconstruction, region_volumes(problem.grid, reconstruction));
+}
+
+Score score(const Problem& problem, const Reconstruction& reconstruction,
+            const RegionVolumes& volumes) {
+  const Grid& grid = problem.grid;
+  check_reconstruction(grid, reconstruction, problem.material_count());
+  const CellIndex n = grid.cell_count();
+  if (volumes.cell_count() != n || problem.fractions.cell_count() != n)
+    throw UsageError("the region volumes or fractions do not match the grid's " +
+                     std::to_string(n) + " cells");
+  Score s;
+  s.cell_error.resize(n);
+  constexpr CellIndex cells_per_chunk = 65536;
+  const CellIndex chunk_count = (n + cells_per_chunk - 1) / cells_per_chunk;
+  std::vector<ErrorSums> partial(chunk_count);
+  tbb::parallel_for(tbb::blocked_range<CellIndex>(0, chunk_count), [&](const auto& range) {
+    for (CellIndex chunk = range.begin(); chunk != range.end(); ++chunk) {
+      ErrorSums& e = partial[chunk];
+      const CellIndex end = std::min(n, (chunk + 1) * cells_per_chunk);
+      for (CellIndex c = chunk * cells_per_chunk; c < end; ++c) {
+        const auto given = problem.fractions.cell(c);
+        const auto [worst, defect] = cell_errors(given, volumes.cell(c), grid.cell_volume(c));
+        s.cell_error[c] = worst;
+        e.all.add(worst);
+        e.max = std::max(e.max, worst);
+        e.defect = std::max(e.defect, defect);
+        if (is_mixed(given)) {
+          e.mixed.add(worst);
+          ++e.mixed_cells;
+        }
+      }
+    }
+  });
+  ErrorSums total;
+  for (const auto& e : partial) {
+    total.mixed.add(e.mixed);
+    total.all.add(e.all);
+    total.max = std::max(total.max, e.max);
+    total.defect = std::max(total.defect, e.defect);
+    total.mixed_cells += e.mixed_cells;
+  }
+  s.mixed_cells = total.mixed_cells;
+  s.e_mixed = total.mixed_cells > 0 ? total.mixed.value() / double(total.mixed_cells) : 0.0;
+  s.e_all = n > 0 ? total.all.value() / double(n) : 0.0;
+  s.e_max = total.max;
+  s.partition_defect = total.defect;
+
+  std::vector<Sum> given(problem.material_count()), reconstructed(problem.material_count());
+  for (CellIndex c = 0; c < n; ++c) {
+    const double volume = grid.cell_volume(c);
+    for (const auto& e : problem.fractions.cell(c))
+      if (e.material >= 0 && e.material < problem.material_count())
+        given[e.material].add(e.fraction * volume);
+    for (const auto& e : volumes.cell(c))
+      if (e.material < problem.material_count()) reconstructed[e.material].add(e.fraction);
+  }
+  s.materials.resize(problem.material_count());
+  for (int m = 0; m < problem.material_count(); ++m)
+    s.materials[m] = {reconstructed[m].value(), given[m].value()};
+
+  const OpenBoundary open = open_boundary(reconstruction);
+  s.open_edges = open.count;
+  s.crack_measure = open.measure;
+  s.faces = std::int64_t(reconstruction.faces.size());
+  s.vertices = std::int64_t(reconstruction.points.size());
+  return s;
+}
+
+double mean_normal_angle(const Reconstruction& r) {
+  const int used = r.dimension == 2 ? 2 : 3;
+  for (std::size_t f = 0; f < r.faces.size(); ++f)
+    for (int i = 0; i < used; ++i)
+      if (r.faces[f].vertex[i] >= r.points.size())
+        throw UsageError("face " + std::to_string(f) + " names vertex " +
+                         std::to_string(r.faces[f].vertex[i]) + " but the reconstruction has " +
+                         std::to_string(r.points.size()) + " vertices");
+  std::vector<Vec3> normals(r.faces.size());
+  for (std::size_t f = 0; f < r.faces.size(); ++f) normals[f] = oriented_normal(r, r.faces[f]);
+  // Incidences of faces with edges (3D) or vertices (2D), bucketed by the lowest vertex.
+  const auto for_each_incidence = [&](auto&& visit) {
+    for (std::size_t f = 0; f < r.faces.size(); ++f) {
+      const Face& face = r.faces[f];
+      if (face.front == face.back || normals[f] == Vec3{}) continue;
+      const std::int64_t pair =
+          (std::int64_t(std::min(face.front, face.back)) + 1) * (max_materials + 1) +
+          std::max(face.front, face.back) + 1;
+      if (r.dimension == 2) {
+        for (int i = 0; i < 2; ++i) visit(face.vertex[i], Incidence{0, pair, std::uint32_t(f)});
+        continue;
+      }
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t a = face.vertex[i], b = face.vertex[i == 2 ? 0 : i + 1];
+        visit(std::min(a, b), Incidence{std::max(a, b), pair, std::uint32_t(f)});
+      }
+    }
+  };
+  std::vector<std::int64_t> start(r.points.size() + 1, 0);
+  for_each_incidence([&](std::uint32_t v, const Incidence&) { ++start[v + 1]; });
+  for (std::size_t v = 0; v < r.points.size(); ++v) start[v + 1] += start[v];
+  std::vector<Incidence> items(start.back());
+  {
+    std::vector<std::int64_t> cursor(start.begin(), start.end() - 1);
+    for_each_incidence([&](std::uint32_t v, const Incidence& i) { items[cursor[v]++] = i; });
+  }
+  const std::size_t n = r.points.size();
+  const std::size_t blocks = (n + vertices_per_block - 1) / vertices_per_block;
+  std::vector<std::pair<double, std::int64_t>> partial(blocks, {0.0, 0});
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks), [&](const auto& range) {
+    std::vector<Incidence> local;
+    for (std::size_t block = range.begin(); block != range.end(); ++block) {
+      const std::size_t end = std::min(n, (block + 1) * vertices_per_block);
+      for (std::size_t v = block * vertices_per_block; v < end; ++v) {
+        local.assign(items.begin() + start[v], items.begin() + start[v + 1]);
+        std::sort(local.begin(), local.end(), [](const Incidence& a, const Incidence& b) {
+          if (a.other != b.other) return a.other < b.other;
+          if (a.pair != b.pair) return a.pair < b.pair;
+          return a.face < b.face;
+        });
+        for (std::size_t i = 0; i < local.size();) {
+          std::size_t j = i;
+          while (j < local.size() && local[j].other == local[i].other &&
+                 local[j].pair == local[i].pair)
+            ++j;
+          // Every two faces of the same interface meeting here.
+          for (std::size_t a = i; a < j; ++a)
+            for (std::size_t b = a + 1; b < j; ++b) {
+              const Vec3& na = normals[local[a].face];
+              const Vec3& nb = normals[local[b].face];
+              partial[block].first += std::atan2(norm(cross(na, nb)), dot(na, nb));
+              ++partial[block].second;
+            }
+          i = j;
+        }
+      }
+    }
+  });
+  double sum = 0;
+  std::int64_t count = 0;
+  for (const auto& [angle, k] : partial) {
+    sum += angle;
+    count += k;
+  }
+  return count > 0 ? sum / double(count) : 0.0;
+}
+
+}  // namespace vamir

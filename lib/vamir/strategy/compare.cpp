@@ -1,0 +1,62 @@
+#include "vamir/strategy/compare.h"
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+
+#include "vamir/baselines/plic.h"
+#include "vamir/error.h"
+
+namespace vamir {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Comparison compare_strategies(const Problem& problem, const StrategyRegistry& registry,
+                              const ComparisonOptions& options) {
+  const std::vector<std::string> names =
+      options.strategies.empty() ? registry.names() : options.strategies;
+  // Every name is checked and every strategy built before the first one runs.
+  std::vector<std::unique_ptr<Strategy>> strategies;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::find(names.begin(), names.begin() + std::ptrdiff_t(i), names[i]) !=
+        names.begin() + std::ptrdiff_t(i))
+      throw UsageError("The strategy '" + names[i] + "' is listed twice.");
+    strategies.push_back(registry.create(names[i], options.parameters));
+  }
+
+  Comparison comparison;
+  auto start = std::chrono::steady_clock::now();
+  SeedOptions seed_options;
+  seed_options.subdivisions = options.parameters.subdivisions;
+  seed_options.random_seed = options.parameters.random_seed;
+  const Seed labels = seed(problem, seed_options);
+  comparison.seed_seconds = seconds_since(start);
+  comparison.subdivisions = labels.subdivisions;
+  comparison.seed_statistics = labels.statistics;
+
+  for (const std::unique_ptr<Strategy>& strategy : strategies) {
+    if (options.starting) options.starting(strategy->name());
+    ComparisonRow row;
+    row.strategy = strategy->name();
+    row.parameters = strategy->parameters();
+    start = std::chrono::steady_clock::now();
+    StrategyResult result = strategy->evolve(problem, labels);
+    row.seconds = seconds_since(start);
+    row.iterations = result.iterations;
+    Reconstruction& mesh = result.reconstruction;
+    if (mesh.materials.empty()) mesh.materials = problem.materials;
+    row.score = score(problem, mesh);
+    row.mean_normal_angle = mean_normal_angle(mesh);
+    row.interface_mismatch = interface_mismatch(mesh, problem.grid);
+    if (options.keep_meshes == KeepMeshes::yes) row.reconstruction = std::move(mesh);
+    comparison.rows.push_back(std::move(row));
+  }
+  return comparison;
+}
+
+}  // namespace vamir

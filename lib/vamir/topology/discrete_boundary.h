@@ -1,0 +1,70 @@
+#pragma once
+// The discretized boundary method (paper section 3.3, after Anderson et al. 2008): each mixed
+// cell the rule-based marching left uninitialized is split into D^dim subcells, labeled in
+// proportion to its fractions, and the labeling is improved by a quenched (zero-temperature)
+// Potts model whose neighbourhood reaches into the adjacent cells, so the regions join theirs.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vamir/topology/seed.h"
+
+namespace vamir {
+
+struct MaterialCount {
+  MaterialId material = 0;
+  int count = 0;
+  friend bool operator==(const MaterialCount&, const MaterialCount&) = default;
+};
+
+/// How many of `subcells` subcells each material of a cell gets: largest-remainder rounding of
+/// fraction * subcells (remainder ties go to the lower material id), the counts summing to
+/// `subcells` exactly. Every material above mixed_threshold gets at least one subcell, even when
+/// fraction * subcells < 0.5, so features thinner than a subcell (swirler blades) keep their
+/// topology; the subcells this costs come from the materials rounded up the most. When more
+/// materials are present than there are subcells, the `subcells` largest (lower id on ties) get
+/// one each. Returns the materials with a nonzero count, by ascending id.
+/// \pre subcells >= 1; `cell` is sorted by material (as Fractions stores it).
+std::vector<MaterialCount> subcell_counts(std::span<const MaterialFraction> cell, int subcells);
+
+struct DiscreteBoundaryOptions {
+  std::uint64_t random_seed = 1;  ///< keys the random choices of the quench
+  int max_sweeps = 64;            ///< cap on sweeps; 0 keeps the initial placement
+};
+
+struct DiscreteBoundaryResult {
+  int sweeps = 0;  ///< sweeps run (the last one found no improving swap unless the cap stopped it)
+  /// potts_energy before the first sweep, then after each; discretized_boundary adds one more
+  /// entry after dropping isolated slivers, when it drops any
+  std::vector<std::int64_t> energy;
+  std::int64_t dropped_slivers = 0;  ///< discretized_boundary: subcells relabeled as slivers
+};
+
+/// The quenched (zero-temperature) Potts model over the discrete cells' current labels: in each
+/// sweep every discrete cell whose neighbourhood changed makes one pass of swaps of two of its
+/// subcells with different labels, each taken only when it lowers the energy (so counts are
+/// kept and the energy never rises); the partner is the best one for each frontier subcell, the
+/// frontier visited in a random order. Cells are processed in 2^dim parity colours, so cells done
+/// in parallel are never adjacent, and random choices come from a hash of (random_seed, sweep,
+/// cell, attempt): the result is the same for any thread count. Stops when a sweep finds no
+/// improving swap (a local minimum for swaps within cells) or after max_sweeps.
+/// \pre every cell that is not discrete is final (pure, or marching with its subcells set).
+DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options = {});
+
+/// The discretized boundary method: place_discrete_subcells (subcell_placement.h), quench, then
+/// drop isolated slivers. A sliver is a material's only subcell in a discrete cell (its fraction
+/// rounds to one subcell, or it has one by the at-least-one rule of subcell_counts); when, after
+/// the quench, it touches no subcell of its material although a cell around holds that
+/// material, it is a piece of a feature clipping the cell's corner that one subcell cannot join
+/// to the rest, and keeping it would leave a spurious island. It takes the most common of the
+/// cell's other materials among its face neighbours (lower id on ties). Such a cell's counts then
+/// differ from subcell_counts by one subcell; the energy does not rise (a sliver has no like
+/// neighbour). A material found in no cell around is kept: it is a feature of its own.
+DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
+                                            const DiscreteBoundaryOptions& options = {});
+
+/// The quenched Potts energy: the number of face-adjacent subcell pairs with different labels of
+/// which at least one subcell lies in a discrete cell (pairs with the outside are not counted).
+std::int64_t potts_energy(const Seed& seed);
+
+}  // namespace vamir

@@ -1,0 +1,83 @@
+#include "vamir/analysis/split_regions.h"
+
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+#include "vamir/error.h"
+
+namespace vamir {
+namespace {
+
+std::string extension(RegionFormat format) {
+  switch (format) {
+    case RegionFormat::ply:
+      return "ply";
+    case RegionFormat::obj:
+      return "obj";
+    case RegionFormat::stl:
+      return "stl";
+  }
+  return "ply";
+}
+
+std::string file_name(const Reconstruction& r, MaterialId m) {
+  std::string name = std::size_t(m) < r.materials.size() && !r.materials[m].empty()
+                         ? r.materials[m]
+                         : "material_" + std::to_string(m);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return name;
+}
+
+/// The materials with at least one face that has them on exactly one side.
+std::vector<MaterialId> present_materials(const Reconstruction& r) {
+  std::set<MaterialId> present;
+  for (const Face& f : r.faces) {
+    if (f.front == f.back) continue;
+    for (const MaterialId m : {f.front, f.back})
+      if (m >= 0) present.insert(m);
+  }
+  return {present.begin(), present.end()};
+}
+
+}  // namespace
+
+RegionFormat region_format_from_name(const std::string& name) {
+  for (const RegionFormat f : {RegionFormat::ply, RegionFormat::obj, RegionFormat::stl})
+    if (name == extension(f)) return f;
+  throw UsageError("unknown region surface format '" + name + "' (known: ply, obj, stl)");
+}
+
+std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
+                                      const std::string& directory, const SplitOptions& options) {
+  if (reconstruction.dimension != 3)
+    throw UsageError("split regions are closed 3D surfaces; this reconstruction is " +
+                     std::to_string(reconstruction.dimension) + "D");
+  const std::vector<MaterialId> materials = present_materials(reconstruction);
+  std::vector<RegionFile> files;
+  std::set<std::string> names;
+  for (const MaterialId m : materials) {
+    const std::string name = file_name(reconstruction, m);
+    if (!names.insert(name).second)
+      throw UsageError("two materials would both be written to " + name + "." +
+                       extension(options.format) + "; rename one of them");
+    files.push_back(
+        {m,
+         (std::filesystem::path(directory) / (name + "." + extension(options.format))).string()});
+  }
+  // Every surface first: a region that is not closed fails the call before the directory or any
+  // file is made.
+  std::vector<SurfaceMesh> surfaces;
+  for (const RegionFile& f : files) surfaces.push_back(region_surface(reconstruction, f.material));
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw InputError(directory + ": cannot create the directory (" + ec.message() + ")");
+  SurfaceWriteOptions write;
+  write.encoding = options.encoding;
+  for (std::size_t i = 0; i < files.size(); ++i)
+    write_region_surface(surfaces[i], files[i].path, write);
+  return files;
+}
+
+}  // namespace vamir

@@ -1,0 +1,41 @@
+#pragma once
+// One closed surface file per material: the regions of a reconstruction as separate meshes, for
+// tools that take one watertight solid at a time (CAD, 3D printing, per-material rendering), and
+// readable back by `vamir score FRACTIONS --region MATERIAL=FILE`.
+#include <string>
+#include <vector>
+
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/reconstruction.h"
+
+namespace vamir {
+
+enum class RegionFormat { ply, obj, stl };
+
+struct SplitOptions {
+  RegionFormat format = RegionFormat::ply;
+  SurfaceEncoding encoding = SurfaceEncoding::binary;  ///< PLY and STL; OBJ is always text
+};
+
+struct RegionFile {
+  MaterialId material = 0;
+  std::string path;
+};
+
+/// Writes the closed, outward-oriented surface of every material that has faces (region_surface)
+/// into `directory` (created when missing) through write_region_surface, so each file is written
+/// to a temporary name and renamed. A file is named after its material: the name with characters
+/// other than letters, digits, '-' and '_' replaced by '_' (`material_<id>` when the
+/// reconstruction has no names), plus the format's extension. Every surface is built before the
+/// first file is written. Returns the files in material order.
+/// \throw UsageError when the reconstruction is not 3D, or two materials' file names coincide.
+/// \throw InputError when a region is not closed (region_surface), the directory cannot be made,
+/// or a file cannot be written.
+std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
+                                      const std::string& directory,
+                                      const SplitOptions& options = {});
+
+/// "ply", "obj" or "stl". \throw UsageError naming the known names for another.
+RegionFormat region_format_from_name(const std::string& name);
+
+}  // namespace vamir
