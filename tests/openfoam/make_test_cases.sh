@@ -3,7 +3,7 @@
 # (OpenFOAM v1912): run it from anywhere; it replaces the cases folder. Every solver and utility
 # runs under `timeout` and `nice -n 19`, and the cases stay small (a few hundred KB in all).
 #
-#   damBreak2d             interFoam, 24x24 cells, one block, obstacle removed, ascii, 3 times
+#   damBreak2d             interFoam, 20x20 cells, one block, obstacle removed, ascii, 3 times
 #   damBreak2d_binary      the same case converted to binary by foamFormatConvert
 #   damBreak2d_gzip        the same case converted to compressed ascii by foamFormatConvert
 #   damBreak2d_decomposed  the same case decomposed on 2 processors (root keeps only 0)
@@ -205,7 +205,7 @@ dam_break_2d() {
   control_dict interFoam 0.05 0.0025 10 > system/controlDict
   fv_schemes > system/fvSchemes
   fv_solution "alpha.water.*" 1 > system/fvSolution
-  block_mesh 0.584 0.584 0.0146 24 24 1 empty > system/blockMeshDict
+  block_mesh 0.584 0.584 0.0146 20 20 1 empty > system/blockMeshDict
   transport_two_phase > constant/transportProperties
   common_constant
   initial_fields empty water
@@ -219,7 +219,7 @@ EOF
   run setFields
   run interFoam
   prune_times with_flow 0 0.025 0.05
-  run foamToVTK -latestTime -fields '(alpha.water)' -noFaceZones -noPointValues -ascii
+  run foamToVTK -latestTime -fields '(alpha.water)' -no-boundary -no-point-data -ascii
   rm -f log.*
 }
 
