@@ -247,7 +247,7 @@ method simple;
 simpleCoeffs { n (2 1 1); delta 0.001; }
 EOF
   } > system/decomposeParDict
-  run decomposePar
+  run decomposePar -time '0:'
   # A case run in parallel has its later times only in the processor directories; the root mesh
   # and the addressing other than cellProcAddressing go to keep the copy small.
   rm -rf 0.025 0.05 constant/polyMesh
