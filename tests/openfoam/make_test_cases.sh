@@ -11,6 +11,7 @@
 #   graded3d               two graded blocks (simpleGrading != 1), phases in phaseProperties
 #   box3d                  interFoam on a 6x6x6 cube, a few steps
 #   split_cell             a 3x3x3 mesh whose first cell refineMesh split into 8
+#   hole2d                 a 3x3 mesh without its middle cell (subsetMesh), as an obstacle leaves
 #   multiphase2d           multiphaseInterFoam with 4 phases on 12x12 cells, a few steps
 set -eu
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -351,6 +352,30 @@ EOF
   rm -f log.*
 }
 
+hole_2d() {
+  new_case "$out/hole2d"
+  control_dict interFoam 1 1 1 > system/controlDict
+  fv_schemes > system/fvSchemes
+  fv_solution "alpha.water.*" 1 > system/fvSolution
+  block_mesh 3 3 1 3 3 1 empty > system/blockMeshDict
+  transport_two_phase > constant/transportProperties
+  { header dictionary topoSetDict system
+    cat <<'EOF'
+actions
+(
+    { name kept; type cellSet; action new; source boxToCell; box (1.1 1.1 -1) (1.9 1.9 2); }
+    { name kept; type cellSet; action invert; }
+);
+EOF
+  } > system/topoSetDict
+  run blockMesh
+  run topoSet
+  run subsetMesh kept -overwrite
+  rm -rf constant/polyMesh/sets constant/polyMesh/*Zones
+  initial_fields empty water
+  rm -f log.*
+}
+
 multiphase_2d() {
   new_case "$out/multiphase2d"
   control_dict multiphaseInterFoam 0.004 0.001 2 > system/controlDict
@@ -408,5 +433,6 @@ decomposed_copy
 graded_3d
 box_3d
 split_cell
+hole_2d
 multiphase_2d
 du -sh "$out"

@@ -223,6 +223,22 @@ TEST(OpenFoamCase, SplitCellIsRefusedNamingTheCell) {
   EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
+TEST(OpenFoamCase, HoleIsRefusedNamingTheEmptyLatticeCell) {
+  const std::string message = input_error([] { read_case(case_path("hole2d")); });
+  EXPECT_NE(message.find("hole2d/constant/polyMesh: no cell fills lattice cell (1, 1, 0)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(OpenFoamCase, EmptyPatchesOffTheXYPlaneAreRefused) {
+  CaseCopy copy("box3d");
+  copy.replace("constant/polyMesh/boundary", "wall;", "empty;");
+  const std::string message = input_error([&] { read_case(copy.dir()); });
+  EXPECT_EQ(message.rfind(copy.file("constant/polyMesh") + ": patch leftWall is empty", 0), 0u)
+      << message;
+  EXPECT_NE(message.find("vamir's 2D problems lie in the x-y plane"), std::string::npos);
+}
+
 TEST(OpenFoamCase, MultiphaseCaseHasEveryPhase) {
   const CaseRead read = read_case(case_path("multiphase2d"));
   const Problem& p = read.problem;

@@ -56,6 +56,16 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+/// The times for a message: all of them, or the first and last few of a long series.
+std::string times_text(const std::vector<std::string>& times) {
+  constexpr std::size_t shown = 5;
+  if (times.size() <= 2 * shown + 2) return comma_list(times);
+  const std::vector<std::string> first(times.begin(), times.begin() + shown);
+  const std::vector<std::string> last(times.end() - shown, times.end());
+  return comma_list(first) + ", ... (" + std::to_string(times.size() - 2 * shown) + " more), " +
+         comma_list(last);
+}
+
 }  // namespace
 
 bool is_case_directory(const std::string& path) {
@@ -101,7 +111,7 @@ ChosenTime choose_time(const std::string& case_dir, const std::string& time, Cas
   }
   if (name.empty())
     throw InputError(case_dir + ": no time directory '" + time + "'; the times are " +
-                     comma_list(times));
+                     times_text(times));
   ChosenTime chosen{name, layout};
   if (layout == CaseLayout::automatic)
     chosen.layout = contains(root_times(case_dir), name) ? CaseLayout::reconstructed

@@ -248,12 +248,13 @@ Lattice lattice_of(const std::vector<PolyMesh>& meshes, const LatticeOptions& op
       lattice.cells[m][c] = ijk[0] + CellIndex(n[0]) * (ijk[1] + CellIndex(n[1]) * ijk[2]);
     }
   }
-  // Fewer cells than the lattice has is a hole; more, an overlap that check_filled names.
-  if (double(n[0]) * n[1] * n[2] > double(total))
+  // Fewer cells than the lattice has means holes, which check_filled names; a lattice far larger
+  // than the cells (scattered cells) is refused before its occupancy is allocated.
+  if (double(n[0]) * n[1] * n[2] > 8.0 * double(total) + 1024)
     throw InputError(meshes.front().directory + ": the mesh's " + std::to_string(total) +
-                     " cells do not fill the " + std::to_string(n[0]) + " x " +
+                     " cells fill little of the " + std::to_string(n[0]) + " x " +
                      std::to_string(n[1]) + " x " + std::to_string(n[2]) +
-                     " lattice of its coordinates (a hole, as an obstacle leaves)" + supported);
+                     " lattice of their coordinates" + supported);
   check_filled(meshes, lattice);
   lattice.dimension = dimension_of(meshes, lattice, tol);
   return lattice;
