@@ -405,10 +405,10 @@ TEST(OpenFoamFiles, BinaryListsHonourTheArchWidthsAndByteOrder) {
   EXPECT_EQ(label_file.header.label_bytes, 8);
   EXPECT_TRUE(label_file.header.big_endian);
   Scanner ls(label_file);
-  EXPECT_EQ(read_labels(ls, 10, "labels"), (std::vector<std::int64_t>{7, std::int64_t(1) << 40}));
+  EXPECT_EQ(read_labels(ls, {10, 10}, "labels"), (std::vector<std::int64_t>{7, std::int64_t(1) << 40}));
   const FoamFile scalar_file = read_foam_file((dir / "scalars").string());
   Scanner ss(scalar_file);
-  EXPECT_EQ(read_scalars(ss, 10, "scalars"), (std::vector<double>{0.5, -2.0, double(1e-3f)}));
+  EXPECT_EQ(read_scalars(ss, {10, 10}, "scalars"), (std::vector<double>{0.5, -2.0, double(1e-3f)}));
   fs::remove_all(dir);
 }
 
@@ -419,11 +419,48 @@ TEST(OpenFoamFiles, AsciiListFormsAndComments) {
                                   "// comment\n3{5}\n( 1 /* inner */ 2 )\n2((0 0 1) (1e-3 2 3))\n";
   const FoamFile file = read_foam_file((dir / "lists").string());
   Scanner s(file);
-  EXPECT_EQ(read_labels(s, 10, "a"), (std::vector<std::int64_t>{5, 5, 5}));
-  EXPECT_EQ(read_labels(s, 10, "b"), (std::vector<std::int64_t>{1, 2}));
-  const std::vector<Vec3> v = read_vectors(s, 10, "c");
+  EXPECT_EQ(read_labels(s, {10, 10}, "a"), (std::vector<std::int64_t>{5, 5, 5}));
+  EXPECT_EQ(read_labels(s, {10, 10}, "b"), (std::vector<std::int64_t>{1, 2}));
+  const std::vector<Vec3> v = read_vectors(s, {10, 10}, "c");
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[1], (Vec3{1e-3, 2, 3}));
   EXPECT_TRUE(s.at_end());
   fs::remove_all(dir);
+}
+
+TEST(OpenFoamFiles, EveryTruncationThrowsOneLineNamingTheFile) {
+  // Wherever a file is cut before its data ends (its last ')'; a .gz file anywhere), the reader
+  // throws InputError about that file, or, in a field, the cut fell in the boundaryField, which
+  // is not read.
+  for (const char* name : {"damBreak2d", "damBreak2d_binary", "damBreak2d_gzip"}) {
+    CaseCopy copy(name);
+    const bool gzip = std::string(name) == "damBreak2d_gzip";
+    const auto cut = [&](const std::string& relative, double kept) {
+      const std::string text = copy.read(relative);
+      const std::size_t end = gzip ? text.size() : text.rfind(')');
+      copy.write(relative, text.substr(0, std::size_t(double(end) * kept)));
+      return text;
+    };
+    for (const char* file : {"points", "faces", "owner", "neighbour", "boundary"}) {
+      for (const double kept : {0.03, 0.3, 0.6, 0.97, 0.9999}) {
+        const std::string relative = std::string("constant/polyMesh/") + file + (gzip ? ".gz" : "");
+        SCOPED_TRACE(relative + " cut to " + std::to_string(kept));
+        const std::string original = cut(relative, kept);
+        const std::string message = input_error([&] { read_case(copy.dir()); });
+        EXPECT_EQ(message.rfind(copy.file(relative) + ": ", 0), 0u) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        copy.write(relative, original);
+      }
+    }
+    const std::string alpha = std::string("0.05/alpha.water") + (gzip ? ".gz" : "");
+    for (const double kept : {0.03, 0.3, 0.6, 0.97, 0.9999}) {
+      const std::string original = cut(alpha, kept);
+      try {
+        read_case(copy.dir());
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(copy.file(alpha) + ": ", 0), 0u) << e.what();
+      }
+      copy.write(alpha, original);
+    }
+  }
 }

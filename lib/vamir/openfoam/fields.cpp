@@ -46,10 +46,10 @@ std::vector<double> nonuniform_values(Scanner& s, int components, std::int64_t c
     s.fail("the internalField is a " + type + "; a " +
            (components == 1 ? "volScalarField" : "volVectorField") + " holds a " + expected);
   // The expected count is the limit, so a lying size fails before anything is allocated.
-  if (components == 1) return read_scalars(s, cells, "the internalField list");
+  if (components == 1) return read_scalars(s, {cells, cells}, "the internalField list");
   std::vector<double> values;
   values.reserve(std::size_t(cells) * 3);
-  for (const Vec3& v : read_vectors(s, cells, "the internalField list"))
+  for (const Vec3& v : read_vectors(s, {cells, cells}, "the internalField list"))
     values.insert(values.end(), {v.x, v.y, v.z});
   return values;
 }

@@ -92,8 +92,9 @@ struct VectorItem {
 };
 
 template <class Item>
-std::vector<typename Item::Type> read_list(Scanner& s, std::int64_t max_count,
+std::vector<typename Item::Type> read_list(Scanner& s, const ListLimits& limits,
                                            const std::string& what) {
+  const std::int64_t max_count = limits.max_count;
   using T = typename Item::Type;
   const FoamHeader& h = s.file().header;
   std::vector<T> items;
@@ -111,6 +112,9 @@ std::vector<typename Item::Type> read_list(Scanner& s, std::int64_t max_count,
   const std::int64_t n = s.count("the size of " + what, max_count);
   const std::size_t bytes = Item::bytes(h);
   if (s.accept('{')) {
+    if (n > limits.max_uniform)
+      s.fail(what + " is a uniform list of " + std::to_string(n) + " items; at most " +
+             std::to_string(limits.max_uniform) + " are accepted here");
     const T item = binary(s) ? Item::decode(s, s.raw_bytes(bytes, what).data(), what, h)
                              : Item::ascii(s, what);
     s.expect('}', what);
@@ -148,16 +152,16 @@ std::vector<typename Item::Type> read_list(Scanner& s, std::int64_t max_count,
 
 }  // namespace
 
-std::vector<std::int64_t> read_labels(Scanner& s, std::int64_t max_count, const std::string& what) {
-  return read_list<LabelItem>(s, max_count, what);
+std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits, const std::string& what) {
+  return read_list<LabelItem>(s, limits, what);
 }
 
-std::vector<double> read_scalars(Scanner& s, std::int64_t max_count, const std::string& what) {
-  return read_list<ScalarItem>(s, max_count, what);
+std::vector<double> read_scalars(Scanner& s, const ListLimits& limits, const std::string& what) {
+  return read_list<ScalarItem>(s, limits, what);
 }
 
-std::vector<Vec3> read_vectors(Scanner& s, std::int64_t max_count, const std::string& what) {
-  return read_list<VectorItem>(s, max_count, what);
+std::vector<Vec3> read_vectors(Scanner& s, const ListLimits& limits, const std::string& what) {
+  return read_list<VectorItem>(s, limits, what);
 }
 
 CompactLists read_label_lists(Scanner& s, std::int64_t max_lists, std::int64_t max_labels,
@@ -174,7 +178,8 @@ CompactLists read_label_lists(Scanner& s, std::int64_t max_lists, std::int64_t m
     if (s.peek() == ')' || s.at_end())
       s.fail(what + " ends after " + std::to_string(i) + " of its " + std::to_string(n) + " lists");
     const std::int64_t room = max_labels - std::int64_t(lists.labels.size());
-    const std::vector<std::int64_t> inner = read_labels(s, room, "list " + std::to_string(i) + " of " + what);
+    const std::vector<std::int64_t> inner =
+        read_labels(s, {room, 1}, "list " + std::to_string(i) + " of " + what);
     lists.labels.insert(lists.labels.end(), inner.begin(), inner.end());
     lists.offsets.push_back(std::int64_t(lists.labels.size()));
   }

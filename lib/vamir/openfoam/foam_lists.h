@@ -19,6 +19,14 @@
 
 namespace vamir::openfoam {
 
+/// The sizes a list may have. A uniform list `N{item}` takes a few bytes for any N, so its bound
+/// must come from data already read (the mesh's cell count for a field), or be 1 where a list of
+/// N equal items is invalid anyway (points, face labels).
+struct ListLimits {
+  std::int64_t max_count = 0;    ///< the most items accepted
+  std::int64_t max_uniform = 0;  ///< the most items accepted in the uniform form N{item}
+};
+
 /// A list of lists of labels (faces) in CSR form: list f is labels[offsets[f] .. offsets[f+1]).
 struct CompactLists {
   std::vector<std::int64_t> offsets{0};
@@ -28,17 +36,17 @@ struct CompactLists {
 
 /// The labels of the list at the cursor, in the file's format and label width.
 /// \throw InputError naming the file, `what` and the line when the list is malformed or
-/// truncated, or has more than `max_count` items.
-std::vector<std::int64_t> read_labels(Scanner& s, std::int64_t max_count, const std::string& what);
+/// truncated, or has more items than `limits` accept.
+std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits, const std::string& what);
 
 /// The scalars of the list at the cursor; every value must be finite. \throw as read_labels.
-std::vector<double> read_scalars(Scanner& s, std::int64_t max_count, const std::string& what);
+std::vector<double> read_scalars(Scanner& s, const ListLimits& limits, const std::string& what);
 
 /// The vectors of the list at the cursor; every component must be finite. \throw as read_labels.
-std::vector<Vec3> read_vectors(Scanner& s, std::int64_t max_count, const std::string& what);
+std::vector<Vec3> read_vectors(Scanner& s, const ListLimits& limits, const std::string& what);
 
 /// A list of label lists at the cursor (OpenFOAM's faceList), at most `max_lists` lists of at most
-/// `max_labels` labels in all. \throw as read_labels.
+/// `max_labels` labels in all; no uniform forms. \throw as read_labels.
 CompactLists read_label_lists(Scanner& s, std::int64_t max_lists, std::int64_t max_labels,
                               const std::string& what);
 

@@ -12,7 +12,8 @@ namespace {
 std::vector<Vec3> read_points(const std::string& dir) {
   const FoamFile file = read_foam_file(dir + "/points");
   Scanner s(file);
-  return read_vectors(s, max_mesh_points, "the points list");
+  // A uniform list of points would put them all at one place: no mesh.
+  return read_vectors(s, {max_mesh_points, 1}, "the points list");
 }
 
 void check_offsets(const CompactLists& faces, const std::string& path) {
@@ -33,8 +34,8 @@ CompactLists read_faces(const std::string& dir, std::string& path) {
   Scanner s(file);
   CompactLists faces;
   if (file.header.class_name == "faceCompactList") {
-    faces.offsets = read_labels(s, max_mesh_faces + 1, "the face offsets list");
-    faces.labels = read_labels(s, max_mesh_indices, "the face point labels list");
+    faces.offsets = read_labels(s, {max_mesh_faces + 1, 1}, "the face offsets list");
+    faces.labels = read_labels(s, {max_mesh_indices, 1}, "the face point labels list");
     check_offsets(faces, path);
   } else if (file.header.class_name == "faceList") {
     faces = read_label_lists(s, max_mesh_faces, max_mesh_indices, "the faces list");
@@ -50,12 +51,13 @@ CompactLists read_faces(const std::string& dir, std::string& path) {
   return faces;
 }
 
+/// owner or neighbour: at most one label per face (a one-cell mesh writes owner as `6{0}`).
 std::vector<std::int64_t> read_cell_labels(const std::string& dir, const std::string& name,
-                                           std::string& path) {
+                                           std::int64_t faces, std::string& path) {
   const FoamFile file = read_foam_file(dir + "/" + name);
   path = file.path;
   Scanner s(file);
-  return read_labels(s, max_mesh_faces, "the " + name + " list");
+  return read_labels(s, {faces, faces}, "the " + name + " list");
 }
 
 std::vector<Patch> read_patches(const std::string& dir, std::int64_t faces,
@@ -112,14 +114,18 @@ void check_cells(PolyMesh& mesh, const std::string& owner_path, const std::strin
   if (std::int64_t(mesh.neighbour.size()) > mesh.face_count())
     throw InputError(neighbour_path + ": " + std::to_string(mesh.neighbour.size()) +
                      " neighbour cells for the " + std::to_string(mesh.face_count()) + " faces");
+  // Every cell has at least 4 faces and a face at most 2 cells, so fewer cells than faces: a
+  // larger label is corrupt, and would size the per-cell arrays.
+  const std::int64_t limit = std::min(mesh.face_count(), max_cells);
   std::int64_t largest = -1;
   for (const auto& [labels, path] :
        {std::pair{&mesh.owner, &owner_path}, std::pair{&mesh.neighbour, &neighbour_path}})
     for (std::size_t f = 0; f < labels->size(); ++f) {
       const std::int64_t c = (*labels)[f];
-      if (c < 0 || c >= max_cells)
+      if (c < 0 || c >= limit)
         throw InputError(*path + ": face " + std::to_string(f) + " has cell label " +
-                         std::to_string(c) + "; the rule is 0 to " + std::to_string(max_cells - 1));
+                         std::to_string(c) + "; the rule is 0 to " + std::to_string(limit - 1) +
+                         " (fewer cells than the mesh's faces)");
       largest = std::max(largest, c);
     }
   mesh.cell_count = largest + 1;
@@ -134,8 +140,8 @@ PolyMesh read_poly_mesh(const std::string& directory) {
   std::string faces_path, owner_path, neighbour_path;
   mesh.faces = read_faces(directory, faces_path);
   check_point_labels(mesh, faces_path);
-  mesh.owner = read_cell_labels(directory, "owner", owner_path);
-  mesh.neighbour = read_cell_labels(directory, "neighbour", neighbour_path);
+  mesh.owner = read_cell_labels(directory, "owner", mesh.face_count(), owner_path);
+  mesh.neighbour = read_cell_labels(directory, "neighbour", mesh.face_count(), neighbour_path);
   check_cells(mesh, owner_path, neighbour_path);
   mesh.patches = read_patches(directory, mesh.face_count(), std::int64_t(mesh.neighbour.size()));
   return mesh;
