@@ -4,7 +4,7 @@ if(NOT TARGET GTest::gtest_main)
 endif()
 include(GoogleTest)
 
-add_executable(openfoam_test openfoam_test.cpp)
+add_executable(openfoam_test openfoam_test.cpp foam_files_test.cpp)
 target_link_libraries(openfoam_test PRIVATE vamir_openfoam GTest::gtest_main)
 target_compile_definitions(openfoam_test PRIVATE
   VAMIR_OPENFOAM_CASES="${CMAKE_CURRENT_SOURCE_DIR}/cases")

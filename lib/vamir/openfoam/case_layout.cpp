@@ -114,8 +114,8 @@ ChosenTime choose_time(const std::string& case_dir, const std::string& time, Cas
                      times_text(times));
   ChosenTime chosen{name, layout};
   if (layout == CaseLayout::automatic)
-    chosen.layout = contains(root_times(case_dir), name) ? CaseLayout::reconstructed
-                                                         : CaseLayout::decomposed;
+    chosen.layout =
+        contains(root_times(case_dir), name) ? CaseLayout::reconstructed : CaseLayout::decomposed;
   return chosen;
 }
 

@@ -12,7 +12,8 @@ namespace vamir::openfoam {
 namespace {
 
 /// The cell fields asked for, vector names expanded into their components, checked once each.
-std::vector<std::string> field_names(const std::string& time_dir, const std::vector<std::string>& asked) {
+std::vector<std::string> field_names(const std::string& time_dir,
+                                     const std::vector<std::string>& asked) {
   std::vector<std::string> names;
   for (const std::string& name : asked)
     for (const std::string& field : expand_field_name(time_dir, name)) {
@@ -40,7 +41,8 @@ CaseRead read_case(const std::string& case_dir, const CaseReadOptions& options) 
                                              ? processor_directories(case_dir)
                                              : std::vector<std::string>{case_dir};
   std::vector<PolyMesh> meshes;
-  for (const std::string& part : parts) meshes.push_back(read_poly_mesh(part + "/constant/polyMesh"));
+  for (const std::string& part : parts)
+    meshes.push_back(read_poly_mesh(part + "/constant/polyMesh"));
   const Lattice lattice = lattice_of(meshes, options.lattice);
 
   CaseRead result;
@@ -53,16 +55,20 @@ CaseRead read_case(const std::string& case_dir, const CaseReadOptions& options) 
   for (const std::string& phase : phases) problem.materials.push_back(phase);
   const auto cells = std::size_t(problem.grid.cell_count());
   std::vector<std::vector<double>> fractions(phases.size(), std::vector<double>(cells));
-  const std::vector<std::string> fields = field_names(parts.front() + "/" + time.name, options.fields);
-  for (const std::string& name : fields) problem.fields.push_back({name, std::vector<double>(cells)});
+  const std::vector<std::string> fields =
+      field_names(parts.front() + "/" + time.name, options.fields);
+  for (const std::string& name : fields)
+    problem.fields.push_back({name, std::vector<double>(cells)});
 
   for (std::size_t m = 0; m < parts.size(); ++m) {
     const std::string time_dir = parts[m] + "/" + time.name;
     PhaseFractions read = read_phase_fractions(time_dir, phases, meshes[m].cell_count);
     result.cleanup += clean_fractions(read, cleanup);
-    for (std::size_t p = 0; p < phases.size(); ++p) scatter(read.values[p], lattice.cells[m], fractions[p]);
+    for (std::size_t p = 0; p < phases.size(); ++p)
+      scatter(read.values[p], lattice.cells[m], fractions[p]);
     for (CellField& field : problem.fields)
-      scatter(read_cell_field(time_dir, field.name, meshes[m].cell_count), lattice.cells[m], field.values);
+      scatter(read_cell_field(time_dir, field.name, meshes[m].cell_count), lattice.cells[m],
+              field.values);
   }
   problem.fractions = Fractions::from_dense(CellIndex(cells), int(phases.size()),
                                             [&](CellIndex c, int p) { return fractions[p][c]; });

@@ -38,7 +38,7 @@ struct CaseRead {
   CleanupReport cleanup;  ///< what was clipped and renormalised (cells of every processor)
   std::string time;       ///< the time directory read
   CaseLayout layout = CaseLayout::reconstructed;  ///< reconstructed or decomposed
-  int processors = 0;     ///< the processor directories read (0 for a reconstructed case)
+  int processors = 0;  ///< the processor directories read (0 for a reconstructed case)
 };
 
 /// Reads the case at `case_dir` at options.time.

@@ -37,8 +37,8 @@ void check_bounds(const PhaseFractions& f, std::size_t cell, double tol) {
 
 void check_sum(const PhaseFractions& f, std::size_t cell, double sum, double tol) {
   if (!(std::abs(sum - 1) <= tol))
-    throw InputError(f.sum_source + ": cell " + std::to_string(cell) + " has " + cell_text(f, cell) +
-                     ", summing to " + number_text(sum) +
+    throw InputError(f.sum_source + ": cell " + std::to_string(cell) + " has " +
+                     cell_text(f, cell) + ", summing to " + number_text(sum) +
                      "; the rule is fractions summing to 1 within the solver tolerance " +
                      number_text(tol));
 }
@@ -84,7 +84,8 @@ CleanupReport clean_fractions(PhaseFractions& f, const CleanupOptions& options) 
     if (rescale)
       for (std::size_t p = 0; p < phases; ++p) f.values[p][c] /= clipped_sum;
     double change = 0;
-    for (std::size_t p = 0; p < phases; ++p) change = std::max(change, std::abs(f.values[p][c] - read[p]));
+    for (std::size_t p = 0; p < phases; ++p)
+      change = std::max(change, std::abs(f.values[p][c] - read[p]));
     report.clipped_cells += clipped;
     report.renormalized_cells += rescale;
     report.changed_cells += change > 0;

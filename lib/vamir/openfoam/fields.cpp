@@ -107,11 +107,13 @@ std::vector<double> read_cell_field(const std::string& time_dir, const std::stri
                        name + "_x, " + name + "_y and " + name + "_z");
     return std::move(field.values);
   }
-  const CellValues field = read_cell_values(time_dir + "/" + name.substr(0, name.size() - 2), cells);
+  const CellValues field =
+      read_cell_values(time_dir + "/" + name.substr(0, name.size() - 2), cells);
   if (field.components != 3)
     throw InputError(field.path + ": a volScalarField has no component " + name);
   std::vector<double> values(static_cast<std::size_t>(cells));
-  for (std::int64_t c = 0; c < cells; ++c) values[std::size_t(c)] = field.values[std::size_t(3 * c + axis)];
+  for (std::int64_t c = 0; c < cells; ++c)
+    values[std::size_t(c)] = field.values[std::size_t(3 * c + axis)];
   return values;
 }
 

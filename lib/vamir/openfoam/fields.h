@@ -9,8 +9,8 @@
 namespace vamir::openfoam {
 
 struct CellValues {
-  std::string path;          ///< the file read (with .gz when compressed), for messages
-  int components = 1;        ///< 1 for a volScalarField, 3 for a volVectorField
+  std::string path;            ///< the file read (with .gz when compressed), for messages
+  int components = 1;          ///< 1 for a volScalarField, 3 for a volVectorField
   std::vector<double> values;  ///< cells x components, the components of a cell together
 };
 

@@ -25,7 +25,7 @@ struct FoamHeader {
 
 /// A whole file, decompressed, with its header parsed.
 struct FoamFile {
-  std::string path;      ///< the file actually read (ending in .gz when compressed), for messages
+  std::string path;  ///< the file actually read (ending in .gz when compressed), for messages
   FoamHeader header;
   std::string content;   ///< the whole decompressed file
   std::size_t body = 0;  ///< offset of the first character after the header dictionary

@@ -125,11 +125,12 @@ std::vector<typename Item::Type> read_list(Scanner& s, const ListLimits& limits,
   if (binary(s)) {
     if (std::uint64_t(n) * bytes > s.remaining())
       s.fail("the file is truncated: " + what + " of " + std::to_string(n) + " items needs " +
-             std::to_string(std::uint64_t(n) * bytes) + " bytes, " +
-             std::to_string(s.remaining()) + " remain");
+             std::to_string(std::uint64_t(n) * bytes) + " bytes, " + std::to_string(s.remaining()) +
+             " remain");
     const char* data = s.raw_bytes(std::size_t(n) * bytes, what).data();
     items.resize(std::size_t(n));
-    for (std::int64_t i = 0; i < n; ++i) items[std::size_t(i)] = Item::decode(s, data + i * bytes, what, h);
+    for (std::int64_t i = 0; i < n; ++i)
+      items[std::size_t(i)] = Item::decode(s, data + i * bytes, what, h);
   } else {
     if (std::uint64_t(n) * Item::min_chars > s.remaining() + Item::min_chars)
       s.fail("the file is truncated: " + what + " of " + std::to_string(n) +
@@ -152,7 +153,8 @@ std::vector<typename Item::Type> read_list(Scanner& s, const ListLimits& limits,
 
 }  // namespace
 
-std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits, const std::string& what) {
+std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits,
+                                      const std::string& what) {
   return read_list<LabelItem>(s, limits, what);
 }
 

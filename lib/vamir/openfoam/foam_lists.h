@@ -37,7 +37,8 @@ struct CompactLists {
 /// The labels of the list at the cursor, in the file's format and label width.
 /// \throw InputError naming the file, `what` and the line when the list is malformed or
 /// truncated, or has more items than `limits` accept.
-std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits, const std::string& what);
+std::vector<std::int64_t> read_labels(Scanner& s, const ListLimits& limits,
+                                      const std::string& what);
 
 /// The scalars of the list at the cursor; every value must be finite. \throw as read_labels.
 std::vector<double> read_scalars(Scanner& s, const ListLimits& limits, const std::string& what);

@@ -70,8 +70,7 @@ bool Scanner::accept(char c) {
 void Scanner::expect(char c, const std::string& what) {
   if (accept(c)) return;
   if (at_end()) fail("the file ends where " + what + " should continue with '" + c + "'");
-  fail("expected '" + std::string(1, c) + "' in " + what + ", found '" + file_.content[pos_] +
-       "'");
+  fail("expected '" + std::string(1, c) + "' in " + what + ", found '" + file_.content[pos_] + "'");
 }
 
 std::string Scanner::word(const std::string& what) {
@@ -102,8 +101,7 @@ std::int64_t Scanner::count(const std::string& what, std::int64_t max) {
   const auto [end, ec] = std::from_chars(w.data(), w.data() + w.size(), n);
   if (ec != std::errc() || end != w.data() + w.size() || n < 0)
     fail("expected " + what + " (a non-negative integer), found '" + w + "'");
-  if (n > max)
-    fail(what + " is " + w + ", more than the " + std::to_string(max) + " vamir reads");
+  if (n > max) fail(what + " is " + w + ", more than the " + std::to_string(max) + " vamir reads");
   return n;
 }
 
@@ -140,8 +138,8 @@ void Scanner::skip_block(const std::string& what) {
     if (c == '(' || c == '{' || c == '[') closers.push_back(closer_of(c));
     if (c == ')' || c == '}' || c == ']') {
       if (c != closers.back())
-        fail("'" + std::string(1, c) + "' closes a bracket opened as '" + closers.back() +
-             "' in " + what);
+        fail("'" + std::string(1, c) + "' closes a bracket opened as '" + closers.back() + "' in " +
+             what);
       closers.pop_back();
     }
     ++pos_;
@@ -157,7 +155,8 @@ std::string Scanner::value_text(const std::string& what) {
     if (pos_ >= text.size()) fail("the file ends before the ';' of " + what);
     const char c = text[pos_];
     if (c == ';') break;
-    if (c == '}' || c == ')' || c == ']') fail("'" + std::string(1, c) + "' before the ';' of " + what);
+    if (c == '}' || c == ')' || c == ']')
+      fail("'" + std::string(1, c) + "' before the ';' of " + what);
     if (c == '(' || c == '{' || c == '[')
       skip_block(what);
     else if (c == '"')

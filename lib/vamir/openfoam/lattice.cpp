@@ -37,7 +37,8 @@ CompactLists cell_faces(const PolyMesh& mesh) {
   for (std::size_t c = 1; c < cells.offsets.size(); ++c) cells.offsets[c] += cells.offsets[c - 1];
   cells.labels.resize(std::size_t(cells.offsets.back()));
   std::vector<std::int64_t> next(cells.offsets.begin(), cells.offsets.end() - 1);
-  for (std::size_t f = 0; f < mesh.owner.size(); ++f) cells.labels[next[mesh.owner[f]]++] = std::int64_t(f);
+  for (std::size_t f = 0; f < mesh.owner.size(); ++f)
+    cells.labels[next[mesh.owner[f]]++] = std::int64_t(f);
   for (std::size_t f = 0; f < mesh.neighbour.size(); ++f)
     cells.labels[next[mesh.neighbour[f]]++] = std::int64_t(f);
   return cells;
@@ -58,8 +59,9 @@ Box hexahedron_box(const PolyMesh& mesh, std::int64_t cell, std::span<const std:
   for (const std::int64_t f : faces) {
     const auto corners = face_points(mesh, f);
     if (corners.size() != 4)
-      reject(mesh, cell, "has a face of " + std::to_string(corners.size()) + " points (face " +
-                             std::to_string(f) + "), not 4");
+      reject(mesh, cell,
+             "has a face of " + std::to_string(corners.size()) + " points (face " +
+                 std::to_string(f) + "), not 4");
     points.insert(points.end(), corners.begin(), corners.end());
   }
   std::sort(points.begin(), points.end());
@@ -89,9 +91,10 @@ Box hexahedron_box(const PolyMesh& mesh, std::int64_t cell, std::span<const std:
       if (std::abs(p[a] - box.hi[a]) <= tol)
         k |= 1 << a;
       else if (!(std::abs(p[a] - box.lo[a]) <= tol))
-        reject(mesh, cell, "has point " + std::to_string(points[n]) + " " + point_text(p) +
-                               " off the corners of its bounding box (the cell is not an "
-                               "axis-aligned box)");
+        reject(mesh, cell,
+               "has point " + std::to_string(points[n]) + " " + point_text(p) +
+                   " off the corners of its bounding box (the cell is not an "
+                   "axis-aligned box)");
     }
     if (corners_seen & (1u << k))
       reject(mesh, cell, "has two points at one corner of its bounding box");
@@ -169,7 +172,8 @@ int dimension_of(const std::vector<PolyMesh>& meshes, const Lattice& lattice, do
 void check_filled(const std::vector<PolyMesh>& meshes, const Lattice& lattice) {
   Grid grid;
   grid.nodes = lattice.nodes;
-  std::vector<std::pair<std::int32_t, std::int64_t>> filler(std::size_t(grid.cell_count()), {-1, -1});
+  std::vector<std::pair<std::int32_t, std::int64_t>> filler(std::size_t(grid.cell_count()),
+                                                            {-1, -1});
   for (std::size_t m = 0; m < meshes.size(); ++m)
     for (std::size_t c = 0; c < lattice.cells[m].size(); ++c) {
       auto& slot = filler[std::size_t(lattice.cells[m][c])];

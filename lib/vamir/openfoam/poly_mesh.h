@@ -13,18 +13,18 @@ namespace vamir::openfoam {
 
 struct Patch {
   std::string name;
-  std::string type;          ///< e.g. wall, patch, empty, symmetryPlane, processor
-  std::int64_t start = 0;    ///< first face
-  std::int64_t size = 0;     ///< number of faces
+  std::string type;        ///< e.g. wall, patch, empty, symmetryPlane, processor
+  std::int64_t start = 0;  ///< first face
+  std::int64_t size = 0;   ///< number of faces
 };
 
 struct PolyMesh {
-  std::string directory;        ///< the polyMesh directory, for messages
-  std::vector<Vec3> points;     ///< world units
-  CompactLists faces;           ///< each face's point labels, counter-clockwise seen from owner
-  std::vector<std::int64_t> owner;      ///< one per face
+  std::string directory;            ///< the polyMesh directory, for messages
+  std::vector<Vec3> points;         ///< world units
+  CompactLists faces;               ///< each face's point labels, counter-clockwise seen from owner
+  std::vector<std::int64_t> owner;  ///< one per face
   std::vector<std::int64_t> neighbour;  ///< one per internal face (faces 0 .. size-1)
-  std::int64_t cell_count = 0;  ///< 1 + the largest owner or neighbour label
+  std::int64_t cell_count = 0;          ///< 1 + the largest owner or neighbour label
   std::vector<Patch> patches;
 
   std::int64_t face_count() const { return faces.size(); }
