@@ -2,6 +2,7 @@
 // What the OpenFOAM tests share: the generated cases, copies of them to damage, and the message
 // of the InputError a read throws.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -31,14 +32,21 @@ inline std::string input_error(const std::function<void()>& read) {
   return {};
 }
 
+/// A fresh temporary directory for the running test, unique across processes.
+inline fs::path test_directory() {
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("vamir_openfoam_" + std::string(test->name()) +
+                                                    "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 /// A copy of a case in a fresh temporary directory, removed at the end of the test.
 class CaseCopy {
  public:
   explicit CaseCopy(const std::string& name) {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::temp_directory_path() / ("vamir_openfoam_" + std::string(test->name()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    root_ = test_directory();
     fs::copy(case_path(name), root_ / name, fs::copy_options::recursive);
     dir_ = (root_ / name).string();
   }

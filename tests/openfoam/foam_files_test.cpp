@@ -14,6 +14,7 @@
 #include "vamir/openfoam/cleanup.h"
 #include "vamir/openfoam/foam_file.h"
 #include "vamir/openfoam/foam_lists.h"
+#include "vamir/openfoam/poly_mesh.h"
 
 using namespace vamir;
 using namespace vamir::openfoam;
@@ -135,8 +136,7 @@ TEST(OpenFoamFiles, DamagedFilesGiveOneLineErrorsNamingTheFile) {
 
 TEST(OpenFoamFiles, BinaryListsHonourTheArchWidthsAndByteOrder) {
   // A labelList with 64-bit big-endian labels and a scalarField of 32-bit little-endian floats.
-  const fs::path dir = fs::temp_directory_path() / "vamir_openfoam_arch";
-  fs::create_directories(dir);
+  const fs::path dir = test_directory();
   const auto header = [](const std::string& cls, const std::string& arch) {
     return "FoamFile\n{\n    format binary;\n    class " + cls + ";\n    arch \"" + arch +
            "\";\n}\n";
@@ -164,8 +164,7 @@ TEST(OpenFoamFiles, BinaryListsHonourTheArchWidthsAndByteOrder) {
 }
 
 TEST(OpenFoamFiles, AsciiListFormsAndComments) {
-  const fs::path dir = fs::temp_directory_path() / "vamir_openfoam_ascii";
-  fs::create_directories(dir);
+  const fs::path dir = test_directory();
   std::ofstream(dir / "lists") << "/* banner */ FoamFile { format ascii; class labelList; }\n"
                                   "// comment\n3{5}\n( 1 /* inner */ 2 )\n2((0 0 1) (1e-3 2 3))\n";
   const FoamFile file = read_foam_file((dir / "lists").string());
@@ -214,4 +213,58 @@ TEST(OpenFoamFiles, EveryTruncationThrowsOneLineNamingTheFile) {
       copy.write(alpha, original);
     }
   }
+}
+
+namespace {
+
+std::string faces_header(const std::string& format, const std::string& cls) {
+  return "FoamFile\n{\n    format " + format + ";\n    class " + cls +
+         ";\n    arch \"LSB;label=32;scalar=64\";\n    object faces;\n}\n";
+}
+
+void append_label(std::string& out, std::int64_t v) {
+  const auto label = std::int32_t(v);
+  out.append(reinterpret_cast<const char*>(&label), 4);
+}
+
+}  // namespace
+
+TEST(OpenFoamFiles, FacesReadInEveryListForm) {
+  // blockMesh writes an ascii faceList and foamFormatConvert a binary faceCompactList; the other
+  // two forms, written here from the same faces, read the same.
+  CaseCopy copy("damBreak2d");
+  const std::string mesh_dir = copy.file("constant/polyMesh");
+  const PolyMesh original = read_poly_mesh(mesh_dir);
+  const CompactLists& faces = original.faces;
+
+  std::string compact =
+      faces_header("ascii", "faceCompactList") + std::to_string(faces.size() + 1) + "\n(";
+  for (const std::int64_t o : faces.offsets) compact += " " + std::to_string(o);
+  compact += " )\n" + std::to_string(faces.labels.size()) + "\n(";
+  for (const std::int64_t l : faces.labels) compact += " " + std::to_string(l);
+  compact += " )\n";
+  copy.write("constant/polyMesh/faces", compact);
+  const PolyMesh from_compact = read_poly_mesh(mesh_dir);
+  EXPECT_EQ(from_compact.faces.offsets, faces.offsets);
+  EXPECT_EQ(from_compact.faces.labels, faces.labels);
+
+  std::string binary_list =
+      faces_header("binary", "faceList") + std::to_string(faces.size()) + "\n(\n";
+  for (std::int64_t f = 0; f < faces.size(); ++f) {
+    binary_list += std::to_string(faces.offsets[f + 1] - faces.offsets[f]) + "(";
+    for (std::int64_t i = faces.offsets[f]; i < faces.offsets[f + 1]; ++i)
+      append_label(binary_list, faces.labels[i]);
+    binary_list += ")\n";
+  }
+  binary_list += ")\n";
+  copy.write("constant/polyMesh/faces", binary_list);
+  const PolyMesh from_binary_list = read_poly_mesh(mesh_dir);
+  EXPECT_EQ(from_binary_list.faces.offsets, faces.offsets);
+  EXPECT_EQ(from_binary_list.faces.labels, faces.labels);
+
+  copy.write("constant/polyMesh/faces", faces_header("ascii", "cellList") + "0()\n");
+  EXPECT_NE(input_error([&] {
+              read_poly_mesh(mesh_dir);
+            }).find("vamir reads faceList and faceCompactList"),
+            std::string::npos);
 }

@@ -10,7 +10,10 @@
 #include "case_copy.h"
 #include "vamir/error.h"
 #include "vamir/openfoam/case_reader.h"
+#include "vamir/openfoam/foam_file.h"
+#include "vamir/openfoam/foam_lists.h"
 #include "vamir/openfoam/phases.h"
+#include "vamir/openfoam/poly_mesh.h"
 
 using namespace vamir;
 using namespace vamir::openfoam;
@@ -223,4 +226,23 @@ TEST(OpenFoamCase, ExtraFieldsAndVectorComponents) {
   EXPECT_NE(message.find("0.05: no field 'T'"), std::string::npos) << message;
   options.fields = {"U", "U_x"};
   EXPECT_THROW(read_case(case_path("damBreak2d"), options), UsageError);
+}
+
+TEST(OpenFoamCase, ProcessorCellsLandWhereCellProcAddressingSays) {
+  // The decomposed copy is mapped by geometry alone; decomposePar's cellProcAddressing (each
+  // processor cell's cell in the undecomposed mesh) must agree with that mapping.
+  const Lattice whole = lattice_of({read_poly_mesh(case_path("damBreak2d/constant/polyMesh"))});
+  std::vector<PolyMesh> parts;
+  for (const char* p : {"processor0", "processor1"})
+    parts.push_back(read_poly_mesh(case_path("damBreak2d_decomposed/") + p + "/constant/polyMesh"));
+  const Lattice decomposed = lattice_of(parts);
+  EXPECT_EQ(decomposed.nodes, whole.nodes);
+  for (std::size_t m = 0; m < parts.size(); ++m) {
+    const FoamFile file = read_foam_file(parts[m].directory + "/cellProcAddressing");
+    Scanner s(file);
+    const std::vector<std::int64_t> global = read_labels(s, {400, 400}, "cellProcAddressing");
+    ASSERT_EQ(global.size(), decomposed.cells[m].size());
+    for (std::size_t c = 0; c < global.size(); ++c)
+      EXPECT_EQ(decomposed.cells[m][c], whole.cells[0][std::size_t(global[c])]) << m << " " << c;
+  }
 }
