@@ -17,6 +17,10 @@ add_library(vamir_openfoam STATIC
   poly_mesh.cpp
 )
 target_link_libraries(vamir_openfoam PUBLIC vamir_model PRIVATE ZLIB::ZLIB)
-if(COMMAND vamir_warnings)
+# The top level's helpers when it has them: vamir_library adds the warnings and the alias
+# vamir::openfoam; a project that has neither builds the target plainly.
+if(COMMAND vamir_library)
+  vamir_library(vamir_openfoam)
+elseif(COMMAND vamir_warnings)
   vamir_warnings(vamir_openfoam)
 endif()

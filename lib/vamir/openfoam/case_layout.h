@@ -28,13 +28,16 @@ std::vector<std::string> processor_directories(const std::string& case_dir);
 std::vector<std::string> case_times(const std::string& case_dir,
                                     CaseLayout layout = CaseLayout::automatic);
 
-/// The time directory `time` names among case_times(case_dir, layout): "latest" for the last,
-/// else the directory of that name, else the one of that value ("0.10" finds 0.1); and the
-/// layout that holds it (reconstructed or decomposed, never automatic).
+/// A time directory and the copy of the case that holds it.
 struct ChosenTime {
-  std::string name;
-  CaseLayout layout = CaseLayout::reconstructed;
+  std::string name;                               ///< the directory's name, e.g. 0.025
+  CaseLayout layout = CaseLayout::reconstructed;  ///< reconstructed or decomposed, never automatic
 };
+
+/// The time directory `time` names among case_times(case_dir, layout): "latest" for the last,
+/// else the directory of that name, else the one of that value ("0.10" finds 0.1). In the
+/// automatic layout it is read from the root when the root (with its mesh) holds it, else from
+/// the processor directories.
 /// \throw InputError naming the case when it is not a case directory, has no time directories
 /// in the layout, or none matches `time` (the message lists the times there are).
 ChosenTime choose_time(const std::string& case_dir, const std::string& time, CaseLayout layout);

@@ -23,7 +23,8 @@ struct LatticeOptions {
   /// Coordinates closer than this, as a fraction of the smallest cell's smallest extent, are one
   /// node. Ascii meshes carry writePrecision (6) significant digits, so one node read from
   /// several points can differ by 5e-7 of its magnitude: 1% of a cell covers that for meshes up to
-  /// about 10^4 cells across, while distinct nodes are at least a whole cell apart.
+  /// about 10^4 cells across, while distinct nodes are at least a whole cell apart. A cell's
+  /// points must be its box's corners to this fraction of its own smallest extent.
   double node_tolerance = 1e-2;
 };
 
