@@ -3,9 +3,11 @@
 
     stats.py [--markdown] FILE.vti ...
 
-Per file: cells, materials, "haze" cells (some fraction in the open interval (1e-6, 1e-3)),
-the smallest and largest fraction, the largest |sum - 1| over the cells, and how many
-cells break vamir's reader rules (a fraction below -1e-6, or |sum - 1| > 1e-4).
+Per file: cells, materials, mixed cells (some fraction in (1e-6, 1 - 1e-6)), "haze" cells
+(some fraction in the open interval (1e-6, 1e-3)), "specks" (some fraction in (0, 1e-6]),
+cells with a negative fraction and with a fraction above 1, the smallest and largest
+fraction, the largest |sum - 1| over the cells, and how many cells break vamir's reader
+rules (a fraction below -1e-6, or |sum - 1| > 1e-4).
 """
 
 import os
@@ -31,6 +33,9 @@ def file_stats(path):
         "materials": [m for m, _ in fractions],
         "haze": int(haze.sum()),
         "mixed": int(((f > 1e-6) & (f < 1 - 1e-6)).any(axis=0).sum()),
+        "specks": int(((f > 0) & (f <= 1e-6)).any(axis=0).sum()),
+        "negative": int((f < 0).any(axis=0).sum()),
+        "above_one": int((f > 1).any(axis=0).sum()),
         "min": float(f.min()),
         "max": float(f.max()),
         "max_sum_dev": float(dev.max()),
@@ -46,14 +51,16 @@ def main(argv):
         sys.exit(__doc__)
     rows = [file_stats(p) for p in files]
     if markdown:
-        print("| file | size (bytes) | grid | cells | materials | mixed cells | haze cells "
-              "| min fraction | max fraction | max abs(sum-1) | cells < -1e-6 "
-              "| cells abs(sum-1) > 1e-4 |")
-        print("| --- | ---: | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+        print("| file | size (bytes) | grid | cells | materials | mixed | haze | specks "
+              "| some f < 0 | some f > 1 | min f | max f | max abs(sum-1) | some f < -1e-6 "
+              "| abs(sum-1) > 1e-4 |")
+        print("| --- | ---: | --- | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+              "| ---: | ---: | ---: |")
         for r in rows:
             print(f"| `{r['file']}` | {r['bytes']} | {r['grid']} | {r['cells']} "
                   f"| {', '.join(r['materials'])} | {r['mixed']} | {r['haze']} "
-                  f"| {r['min']:.6g} | {r['max']:.6g} | {r['max_sum_dev']:.3g} "
+                  f"| {r['specks']} | {r['negative']} | {r['above_one']} "
+                  f"| {r['min']:.10g} | {r['max']:.10g} | {r['max_sum_dev']:.3g} "
                   f"| {r['below_tol']} | {r['sum_off']} |")
     else:
         for r in rows:
