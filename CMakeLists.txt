@@ -26,13 +26,13 @@ find_package(nlohmann_json CONFIG REQUIRED)
 
 include(cmake/VamirWarnings.cmake)
 
+include(GNUInstallDirs)
+
+# Dependencies point one way (docs/ARCHITECTURE.md): lib <- mesh <- levelset <- the facade <- cli.
 add_subdirectory(lib)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/mesh/CMakeLists.txt")
-  add_subdirectory(mesh)
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/levelset/CMakeLists.txt")
-  add_subdirectory(levelset)
-endif()
+add_subdirectory(mesh)
+add_subdirectory(levelset)
+add_subdirectory(lib/vamir/api)
 add_subdirectory(cli)
 
 if(VAMIR_BUILD_TESTS)

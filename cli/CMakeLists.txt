@@ -5,6 +5,7 @@ add_executable(vamir
   generate_command.cpp
   info_command.cpp
   input.cpp
+  interrupt.cpp
   plot_command.cpp
   reconstruct_command.cpp
   render_command.cpp
@@ -12,7 +13,7 @@ add_executable(vamir
   score_command.cpp
   seed_command.cpp
   stats_command.cpp
-  strategies.cpp
 )
-target_link_libraries(vamir PRIVATE vamir::core vamir::mesh vamir::levelset CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(vamir PRIVATE vamir::vamir
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 vamir_warnings(vamir)

@@ -14,8 +14,9 @@
 #include "commands.h"
 #include "evolution_options.h"
 #include "input.h"
+#include "interrupt.h"
 #include "report.h"
-#include "strategies.h"
+#include "vamir/api/registry.h"
 #include "vamir/strategy/compare.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
@@ -28,7 +29,7 @@ namespace {
 
 struct CompareArguments {
   std::string input;
-  InputOptions input_options;
+  ReadOptions input_options;
   std::vector<std::string> strategies;
   bool json = false;
   std::string plot;
@@ -56,7 +57,7 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
     r["iterations"] = row.iterations;
     // Topology beside the volumes: connected pieces of every material's region (region_components).
     for (MaterialId m = 0; m < problem.material_count(); ++m)
-      r["materials"][m]["components"] = region_components(row.reconstruction, m).solid_components;
+      r["materials"][m]["components"] = analysis::region_components(row.reconstruction, m).solid_components;
     for (const auto& [name, value] : row.parameters) r["parameters"][name] = value;
     j["strategies"].push_back(r);
   }
@@ -125,10 +126,10 @@ void write_renders(const Problem& problem, const Comparison& c, const CompareArg
 }
 
 void run_compare(CompareArguments& args, const CLI::App& cmd) {
-  const EvolutionParameters parameters = evolution_parameters(args.evolution, cmd);
+  const ReconstructOptions run = evolution_options(args.evolution, cmd);
   if (!args.plot.empty() && lower_extension(args.plot) != ".png")
     throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
-  const StrategyRegistry registry = strategy_registry();
+  const StrategyRegistry registry = default_registry();
 
   const Problem problem = read_problem(args.input, args.input_options);
   if (!args.render.empty() && problem.grid.dimension != 2)
@@ -136,7 +137,9 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
 
   ComparisonOptions options;
   options.strategies = args.strategies;
-  options.parameters = parameters;
+  options.seed = run.seed;
+  options.parameters = run.evolution;
+  options.cancel = interrupt_flag();
   options.keep_meshes = KeepMeshes::yes;  // for the components and the pictures
   if (isatty(STDERR_FILENO) != 0)
     options.starting = [](const std::string& name) {
@@ -163,7 +166,7 @@ void add_compare_command(CLI::App& app) {
   add_input_options(cmd, args->input_options);
   cmd->add_option("--strategies", args->strategies,
                   "Comma-separated strategies to run, in order (default: all: " +
-                      comma_list(strategy_registry().names()) + ")")
+                      comma_list(default_registry().names()) + ")")
       ->delimiter(',');
   cmd->add_flag("--json", args->json, "Print JSON instead of the table");
   cmd->add_option("--plot", args->plot,

@@ -3,9 +3,8 @@
 namespace vamir::cli {
 
 void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
-  cmd->add_option("--seed", a.parameters.random_seed, "Seed of every random choice")
-      ->capture_default_str();
-  cmd->add_option("-D,--D", a.parameters.subdivisions, "Subcells per cell axis (paper: D = 5)")
+  cmd->add_option("--seed", a.random_seed, "Seed of every random choice")->capture_default_str();
+  cmd->add_option("-D,--D", a.seed.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   cmd->add_option("--alpha", a.alpha, "Weight of the smoothing force (strategy default if unset)");
@@ -17,14 +16,18 @@ void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
       "Stop when the error estimate reaches this, in fraction units (strategy default if unset)");
 }
 
-EvolutionParameters evolution_parameters(const EvolutionArguments& a, const CLI::App& cmd) {
-  EvolutionParameters p = a.parameters;
+ReconstructOptions evolution_options(const EvolutionArguments& a, const CLI::App& cmd) {
+  ReconstructOptions options;
+  options.seed = a.seed;
+  options.seed.random_seed = a.random_seed;
+  EvolutionParameters& p = options.evolution;
+  p.random_seed = a.random_seed;
   if (cmd.count("--alpha")) p.alpha = a.alpha;
   if (cmd.count("--beta")) p.beta = a.beta;
   if (cmd.count("--tau")) p.tau = a.tau;
   if (cmd.count("--tolerance")) p.tolerance = a.tolerance;
   if (cmd.count("--max-sweeps")) p.max_sweeps = a.max_sweeps;
-  return p;
+  return options;
 }
 
 }  // namespace vamir::cli

@@ -3,14 +3,15 @@
 // cap and tolerance that default to each strategy's own values when not given.
 #include <CLI/CLI.hpp>
 
-#include "vamir/strategy/strategy.h"
+#include "vamir/api/reconstruct.h"
 
 namespace vamir::cli {
 
-/// What the options bind to: CLI11 binds plain values, and the optional fields of `parameters`
-/// are set from the ones given (evolution_parameters).
+/// What the options bind to: CLI11 binds plain values; evolution_options turns the ones given
+/// into the facade's options.
 struct EvolutionArguments {
-  EvolutionParameters parameters;
+  SeedOptions seed;  ///< -D binds here, the one place D is set
+  std::uint64_t random_seed = 1;
   double alpha = 0, beta = 0, tau = 0, tolerance = 0;
   int max_sweeps = 0;
 };
@@ -18,8 +19,9 @@ struct EvolutionArguments {
 /// Adds --seed, -D/--D, --alpha, --beta, --tau, --max-sweeps and --tolerance to `command`.
 void add_evolution_options(CLI::App* command, EvolutionArguments& arguments);
 
-/// The parameters with each optional field set when its option was given on `command`.
-EvolutionParameters evolution_parameters(const EvolutionArguments& arguments,
-                                         const CLI::App& command);
+/// The Seed's options and the strategy's parameters, each optional parameter set when its option
+/// was given on `command`; --seed seeds both the Seed's and the strategy's random choices.
+ReconstructOptions evolution_options(const EvolutionArguments& arguments,
+                                     const CLI::App& command);
 
 }  // namespace vamir::cli

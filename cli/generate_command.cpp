@@ -56,7 +56,7 @@ void run_generate(const GenerateArguments& args) {
   write.format = format_from_name(args.format);
   write.layout = layout_from_name(args.layout);
   write_problem(problem, args.output, write);
-  if (is_npy_path(args.output)) print_npy_geometry(problem.grid, args.output);
+  if (lower_extension(args.output) == ".npy") print_npy_geometry(problem.grid, args.output);
 }
 
 }  // namespace

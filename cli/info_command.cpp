@@ -13,7 +13,7 @@ namespace {
 
 struct InfoArguments {
   std::string path;
-  InputOptions input;
+  ReadOptions input;
   bool json = false;
 };
 

@@ -1,4 +1,5 @@
-// The `vamir` command. Exit codes: 0 success, 1 bad input data or files, 2 bad usage.
+// The `vamir` command. Exit codes: 0 success, 1 bad input data or files, 2 bad usage, 130
+// interrupted (Ctrl-C).
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "vamir: error: " << e.what() << " (see vamir --help)\n";
     return 2;
+  } catch (const vamir::Cancelled&) {
+    std::cerr << "vamir: interrupted; no output written\n";
+    return 130;
   } catch (const vamir::UsageError& e) {
     std::cerr << "vamir: error: " << e.what() << "\n";
     return 2;

@@ -27,7 +27,7 @@ struct RenderArguments {
   std::string output;
   std::string color = "material";
   std::string fractions;
-  InputOptions input_options;
+  ReadOptions input_options;
   Render3dOptions view;
   bool cutaway = false;
   bool boundary = false;

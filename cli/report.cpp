@@ -42,4 +42,26 @@ void print_score(std::ostream& out, const Problem& problem, const Score& score) 
     out << "    ... " << score.materials.size() - shown << " more (see --json)\n";
 }
 
+nlohmann::json seed_statistics_json(int subdivisions, const SeedStatistics& s) {
+  return {{"subdivisions", subdivisions},
+          {"mixed_cells", s.mixed_cells},
+          {"marching_cells", s.marching_cells},
+          {"discrete_cells", s.discrete_cells},
+          {"potts_sweeps", s.potts_sweeps}};
+}
+
+nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult& result) {
+  nlohmann::json report = score_json(problem, result.score);
+  report["strategy"] = result.strategy;
+  report["iterations"] = result.iterations;
+  report["mean_normal_angle"] = result.mean_normal_angle;
+  report["seed_mean_normal_angle"] = result.seed_mean_normal_angle;
+  report["seed"] = seed_statistics_json(result.subdivisions, result.seed_statistics);
+  for (const auto& [name, value] : result.parameters) report["parameters"][name] = value;
+  const StageSeconds& seconds = result.seconds;
+  report["seconds"] = {{"seed", seconds.seed}, {"evolve", seconds.evolve}, {"score", seconds.score}};
+  for (const auto& [stage, s] : seconds.strategy) report["seconds"]["strategy"][stage] = s;
+  return report;
+}
+
 }  // namespace vamir::cli

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "vamir/api/reconstruct.h"
 #include "vamir/problem.h"
 #include "vamir/metric/score.h"
 
@@ -14,5 +15,12 @@ namespace vamir::cli {
 nlohmann::json score_json(const Problem& problem, const Score& score);
 
 void print_score(std::ostream& out, const Problem& problem, const Score& score);
+
+/// The Seed's statistics: subdivisions, mixed, marching and discrete cells, Potts sweeps.
+nlohmann::json seed_statistics_json(int subdivisions, const SeedStatistics& statistics);
+
+/// `vamir reconstruct`'s report: score_json's keys, strategy, iterations, mean normal angles of
+/// the output and the seed mesh, seed (seed_statistics_json), parameters, seconds per stage.
+nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult& result);
 
 }  // namespace vamir::cli

@@ -17,7 +17,7 @@ namespace {
 
 struct ScoreArguments {
   std::string fractions;
-  InputOptions input;
+  ReadOptions input;
   std::string mesh;
   std::vector<std::string> regions;
   bool json = false;
@@ -51,7 +51,7 @@ Reconstruction regions_reconstruction(const Problem& problem,
     const std::string path = region.substr(eq + 1);
     Reconstruction part = read_region(path, m, problem.grid.dimension);
     // An inward-oriented surface would subtract its volume from the cells: refuse it.
-    if (region_components(part, m).volume < 0)
+    if (analysis::region_components(part, m).volume < 0)
       throw InputError(path +
                        ": the surface encloses a negative volume; its faces must be "
                        "oriented outward (reverse them)");

@@ -20,7 +20,7 @@ namespace {
 
 struct SeedArguments {
   std::string input;
-  InputOptions input_options;
+  ReadOptions input_options;
   SeedOptions options;
   std::string output;
   std::string surfaces;
@@ -55,13 +55,13 @@ std::string surface_path(const SeedArguments& args, const std::string& material)
 }
 
 // Writes every material's closed surface; returns their components, by material id.
-std::vector<RegionComponents> write_surfaces(const SeedArguments& args,
+std::vector<analysis::RegionComponents> write_surfaces(const SeedArguments& args,
                                              const Reconstruction& mesh) {
-  std::vector<RegionComponents> components;
+  std::vector<analysis::RegionComponents> components;
   for (MaterialId m = 0; m < MaterialId(mesh.materials.size()); ++m) {
-    components.push_back(region_components(mesh, m));
+    components.push_back(analysis::region_components(mesh, m));
     if (components.back().surface_components == 0) continue;
-    write_region_surface(region_surface(mesh, m), surface_path(args, mesh.materials[m]));
+    analysis::write_region_surface(analysis::region_surface(mesh, m), surface_path(args, mesh.materials[m]));
   }
   return components;
 }
@@ -69,7 +69,7 @@ std::vector<RegionComponents> write_surfaces(const SeedArguments& args,
 double share(CellIndex part, CellIndex whole) { return whole > 0 ? double(part) / whole : 0.0; }
 
 nlohmann::json seed_json(const Seed& seed, const Reconstruction& mesh,
-                         const std::vector<RegionComponents>& components, const Timings& t) {
+                         const std::vector<analysis::RegionComponents>& components, const Timings& t) {
   const SeedStatistics& s = seed.statistics;
   nlohmann::json j;
   j["subdivisions"] = seed.subdivisions;
@@ -94,7 +94,7 @@ nlohmann::json seed_json(const Seed& seed, const Reconstruction& mesh,
 }
 
 void print_text(const SeedArguments& args, const Seed& seed, const Reconstruction& mesh,
-                const std::vector<RegionComponents>& components, const Timings& t) {
+                const std::vector<analysis::RegionComponents>& components, const Timings& t) {
   const SeedStatistics& s = seed.statistics;
   std::cout << args.output << ": seed mesh of " << args.input << " (D = " << seed.subdivisions
             << ")\n"
@@ -135,7 +135,7 @@ void run_seed(const SeedArguments& args) {
   mesh.materials = problem.materials;
   t.mesh = clock.lap();
   write_reconstruction(mesh, args.output);
-  std::vector<RegionComponents> components;
+  std::vector<analysis::RegionComponents> components;
   if (!args.surfaces.empty()) components = write_surfaces(args, mesh);
   t.write = clock.lap();
   if (args.json)

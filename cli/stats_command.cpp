@@ -13,11 +13,11 @@ namespace {
 
 struct StatsArguments {
   std::string mesh;
-  InterfaceStatsOptions options;
+  analysis::InterfaceStatsOptions options;
   bool json = false;
 };
 
-std::string material_name(const InterfaceStats& s, MaterialId m) {
+std::string material_name(const analysis::InterfaceStats& s, MaterialId m) {
   if (m == outside_material) return "outside";
   return std::size_t(m) < s.materials.size() && !s.materials[m].empty()
              ? s.materials[m]
@@ -28,19 +28,19 @@ std::string quantile_key(double level) {
   return "p" + std::to_string(int(std::lround(100 * level)));
 }
 
-nlohmann::json distribution_json(const Distribution& d) {
+nlohmann::json distribution_json(const analysis::Distribution& d) {
   nlohmann::json j{{"count", d.count}, {"mean", d.mean}, {"min", d.min}, {"max", d.max}};
-  for (std::size_t k = 0; k < distribution_levels.size(); ++k)
-    j["quantiles"][quantile_key(distribution_levels[k])] = d.quantiles[k];
+  for (std::size_t k = 0; k < analysis::distribution_levels.size(); ++k)
+    j["quantiles"][quantile_key(analysis::distribution_levels[k])] = d.quantiles[k];
   j["histogram"] = {{"lo", d.histogram.lo}, {"hi", d.histogram.hi}, {"counts", d.histogram.counts}};
   return j;
 }
 
-nlohmann::json stats_json(const InterfaceStats& s) {
+nlohmann::json stats_json(const analysis::InterfaceStats& s) {
   nlohmann::json j;
   j["dimension"] = s.dimension;
   j["materials"] = nlohmann::json::array();
-  for (const MaterialStats& m : s.material_stats)
+  for (const analysis::MaterialStats& m : s.material_stats)
     j["materials"].push_back({{"id", m.material},
                               {"name", material_name(s, m.material)},
                               {"volume", m.volume},
@@ -50,7 +50,7 @@ nlohmann::json stats_json(const InterfaceStats& s) {
                               {"solid_components", m.solid_components},
                               {"open_sides", m.open_sides}});
   j["interfaces"] = nlohmann::json::array();
-  for (const InterfacePairStats& p : s.interfaces) {
+  for (const analysis::InterfacePairStats& p : s.interfaces) {
     nlohmann::json e{
         {"a", p.a},
         {"b", p.b},
@@ -62,7 +62,7 @@ nlohmann::json stats_json(const InterfaceStats& s) {
     if (s.dimension == 3) e["gaussian_curvature"] = distribution_json(p.gaussian_curvature);
     j["interfaces"].push_back(e);
   }
-  const MeshQuality& q = s.quality;
+  const analysis::MeshQuality& q = s.quality;
   j["quality"] = {{"faces", q.faces},
                   {"vertices", q.vertices},
                   {"degenerate_faces", q.degenerate_faces},
@@ -75,7 +75,7 @@ nlohmann::json stats_json(const InterfaceStats& s) {
   return j;
 }
 
-void print_distribution(const char* what, const Distribution& d) {
+void print_distribution(const char* what, const analysis::Distribution& d) {
   std::cout << "    " << what << ": ";
   if (d.count == 0) {
     std::cout << "no samples\n";
@@ -86,12 +86,12 @@ void print_distribution(const char* what, const Distribution& d) {
             << d.count << " samples)\n";
 }
 
-void print_text(const std::string& path, const InterfaceStats& s) {
+void print_text(const std::string& path, const analysis::InterfaceStats& s) {
   const bool solid = s.dimension == 3;
   std::cout << path << ": " << s.dimension << "D interface mesh, " << s.quality.faces << " faces, "
             << s.quality.vertices << " vertices\n"
             << std::setprecision(6) << "  materials:\n";
-  for (const MaterialStats& m : s.material_stats)
+  for (const analysis::MaterialStats& m : s.material_stats)
     std::cout << "    " << std::left << std::setw(16) << material_name(s, m.material) << std::right
               << (solid ? " volume " : " area ") << std::setprecision(10) << m.volume
               << std::setprecision(6) << (solid ? ", surface " : ", perimeter ") << m.surface_area
@@ -101,7 +101,7 @@ void print_text(const std::string& path, const InterfaceStats& s) {
                                : "")
               << "\n";
   std::cout << "  interfaces:\n";
-  for (const InterfacePairStats& p : s.interfaces) {
+  for (const analysis::InterfacePairStats& p : s.interfaces) {
     std::cout << "  " << material_name(s, p.a) << " | " << material_name(s, p.b) << ": "
               << (solid ? "area " : "length ") << std::setprecision(10) << p.area
               << std::setprecision(6) << ", " << p.components << " component(s), " << p.faces
@@ -109,7 +109,7 @@ void print_text(const std::string& path, const InterfaceStats& s) {
     print_distribution(solid ? "mean curvature" : "curvature", p.mean_curvature);
     if (solid) print_distribution("Gaussian curvature", p.gaussian_curvature);
   }
-  const MeshQuality& q = s.quality;
+  const analysis::MeshQuality& q = s.quality;
   std::cout << "  quality (" << q.degenerate_faces << " degenerate faces left out):\n";
   if (solid) {
     print_distribution("min angle (degrees)", q.min_angle);
@@ -121,7 +121,7 @@ void print_text(const std::string& path, const InterfaceStats& s) {
 
 void run_stats(const StatsArguments& args) {
   const Reconstruction r = read_reconstruction(args.mesh);
-  const InterfaceStats s = interface_stats(r, args.options);
+  const analysis::InterfaceStats s = analysis::interface_stats(r, args.options);
   if (args.json)
     std::cout << std::setw(2) << stats_json(s) << "\n";
   else

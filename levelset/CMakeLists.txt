@@ -1,5 +1,5 @@
-# The multi-region OpenVDB level-set strategy and its mesh extraction (DESIGN: "Folders").
-# OpenVDB stays private: the public headers use plain types only.
+# The multi-region OpenVDB level-set strategy, its mesh extraction, and .vdb fraction files
+# (docs/ARCHITECTURE.md, "Folders"). OpenVDB stays private: the public headers use plain types.
 find_package(OpenVDB REQUIRED)
 
 add_library(vamir_levelset STATIC
@@ -11,7 +11,8 @@ add_library(vamir_levelset STATIC
   vamir/levelset/vdb_fractions.cpp
   vamir/levelset/voxel_lattice.cpp
 )
-target_include_directories(vamir_levelset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vamir_levelset PUBLIC vamir::core vamir::mesh PRIVATE OpenVDB::openvdb)
-vamir_warnings(vamir_levelset)
-add_library(vamir::levelset ALIAS vamir_levelset)
+target_include_directories(vamir_levelset PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vamir_levelset PUBLIC vamir_strategy vamir_topology
+  PRIVATE vamir_geometry vamir_metric vamir_analysis OpenVDB::openvdb)
+vamir_library(vamir_levelset)

@@ -10,6 +10,7 @@
 
 #include "vamir/baselines/isosurface.h"
 #include "vamir/baselines/plic.h"
+#include "vamir/metric/interface_mismatch.h"
 #include "vamir/cases/cases.h"
 #include "vamir/cases/measure.h"
 #include "vamir/strategy/compare.h"
@@ -263,9 +264,9 @@ TEST(Discrete, SingleCellHandChecked) {
   // an error of 1/50 = 1/(2 D^2).
   const Grid grid = grid_of(2, {1, 1, 1});
   const Problem exact = given(grid, 2, {{{0, 0.6}, {1, 0.4}}});
-  EXPECT_LT(score(exact, mesh::discrete_reconstruction(exact)).e_max, 1e-15);
+  EXPECT_LT(score(exact, discrete_reconstruction(exact)).e_max, 1e-15);
   const Problem half = given(grid, 2, {{{0, 0.5}, {1, 0.5}}});
-  const Reconstruction r = mesh::discrete_reconstruction(half);
+  const Reconstruction r = discrete_reconstruction(half);
   EXPECT_NEAR(score(half, r).e_max, 1.0 / 50, 1e-15);
   const RegionVolumes v = region_volumes(grid, r);
   EXPECT_NEAR(v.of(0, 0), 13.0 / 25, 1e-15);
@@ -275,7 +276,7 @@ TEST(Discrete, ErrorQuantizedToOneSubcell) {
   for (const Problem& p : {disc(20), ball(10), generate_case("voronoi", {.resolution = 8})}) {
     const int d = 5;
     const double n = p.grid.dimension == 3 ? d * d * d : d * d;
-    const Reconstruction r = mesh::discrete_reconstruction(p, {.subdivisions = d});
+    const Reconstruction r = discrete_reconstruction(p, {.subdivisions = d});
     const Score s = score(p, r);
     EXPECT_EQ(s.open_edges, 0);
     EXPECT_LT(s.partition_defect, 1e-9);
@@ -311,7 +312,7 @@ StrategyRegistry all_strategies() {
   mesh::register_explicit_strategy(registry);
   register_plic_strategy(registry);
   register_isosurface_strategies(registry);
-  mesh::register_discrete_strategy(registry);
+  register_discrete_strategy(registry);
   return registry;
 }
 

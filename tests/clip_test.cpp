@@ -492,15 +492,15 @@ TEST(AxisSplit, FastLocateMatchesGridLocate) {
     }
     for (int axis = 0; axis < 3; ++axis) {
       for (double x : g.nodes[axis]) {
-        EXPECT_EQ(detail::locate(g, axis, x), g.locate(axis, x));
-        EXPECT_EQ(detail::locate(g, axis, std::nextafter(x, -1.0)),
+        EXPECT_EQ(geometry::detail::locate(g, axis, x), g.locate(axis, x));
+        EXPECT_EQ(geometry::detail::locate(g, axis, std::nextafter(x, -1.0)),
                   g.locate(axis, std::nextafter(x, -1.0)));
-        EXPECT_EQ(detail::locate(g, axis, std::nextafter(x, 2.0)),
+        EXPECT_EQ(geometry::detail::locate(g, axis, std::nextafter(x, 2.0)),
                   g.locate(axis, std::nextafter(x, 2.0)));
       }
       for (int k = 0; k < 200; ++k) {
         const double x = u(rng);
-        EXPECT_EQ(detail::locate(g, axis, x), g.locate(axis, x));
+        EXPECT_EQ(geometry::detail::locate(g, axis, x), g.locate(axis, x));
       }
     }
   }

@@ -23,6 +23,8 @@
 #include "vamir/metric/score.h"
 
 using namespace vamir;
+using namespace vamir::levelset;  // read_vdb_fractions, write_vdb_fractions
+using namespace vamir::analysis;
 namespace fs = std::filesystem;
 
 namespace {

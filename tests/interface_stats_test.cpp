@@ -10,6 +10,7 @@
 #include "vamir/error.h"
 
 using namespace vamir;
+using namespace vamir::analysis;
 
 namespace {
 

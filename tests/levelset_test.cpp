@@ -22,6 +22,7 @@
 #include "vamir/metric/score.h"
 
 using namespace vamir;
+using namespace vamir::analysis;
 using namespace vamir::levelset;
 
 namespace {
@@ -311,7 +312,6 @@ TEST(LevelSetStrategy, EvolvesThroughTheRegistryAndSavesTheLevelSets) {
   register_levelset_strategy(registry, defaults);
   EvolutionParameters parameters;
   parameters.max_sweeps = 3;
-  parameters.subdivisions = 4;
   const auto strategy = registry.create("levelset", parameters);
   EXPECT_EQ(strategy->name(), "levelset");
   const Grid grid = unit_grid(2, 8);
@@ -377,8 +377,8 @@ TEST(LevelSetStrategy, MapsCommonParametersOntoItsOptions) {
   bad.max_step = 1.5;
   EXPECT_THROW(check_options(bad), UsageError);
   const LevelSetStrategy s(EvolutionParameters{});
-  bool echoed_r = false;
-  for (const auto& [name, value] : s.parameters()) echoed_r = echoed_r || (name == "R" && value == 5);
+  bool echoed_r = false;  // 0: the Seed's D, which the strategy does not hold
+  for (const auto& [name, value] : s.parameters()) echoed_r = echoed_r || (name == "R" && value == 0);
   EXPECT_TRUE(echoed_r);
 }
 

@@ -12,6 +12,7 @@
 #include "vamir/topology/seed.h"
 
 using namespace vamir;
+using namespace vamir::analysis;
 
 namespace {
 

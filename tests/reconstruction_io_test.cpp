@@ -14,6 +14,7 @@
 #include "vamir/error.h"
 
 using namespace vamir;
+using namespace vamir::io::detail;  // Base64Writer
 using namespace vamir::samples;
 
 namespace fs = std::filesystem;

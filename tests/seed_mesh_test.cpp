@@ -20,6 +20,7 @@
 #include "vamir/metric/score.h"
 
 using namespace vamir;
+using namespace vamir::analysis;
 
 namespace {
 

@@ -13,6 +13,8 @@
 #include "vamir/metric/score.h"
 
 namespace vamir {
+using namespace analysis;
+
 namespace {
 
 StrategyRegistry evolution_strategies() {

@@ -20,6 +20,13 @@ class UsageError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+/// A run stopped because its caller asked it to (a cancellation flag was set). Nothing was
+/// written. The CLI exits with code 130, as a shell does for Ctrl-C.
+class Cancelled : public std::runtime_error {
+ public:
+  Cancelled() : std::runtime_error("interrupted") {}
+};
+
 /// `items` joined by ", ", for the lists of known names in messages.
 inline std::string comma_list(const std::vector<std::string>& items) {
   std::string list;

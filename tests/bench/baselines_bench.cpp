@@ -55,7 +55,7 @@ void BM_IsosurfaceIterated(benchmark::State& state) {
 void BM_Discrete(benchmark::State& state) {
   const Problem& p = spheres(int(state.range(0)));
   Reconstruction r;
-  for (auto _ : state) r = mesh::discrete_reconstruction(p);
+  for (auto _ : state) r = discrete_reconstruction(p);
   report(state, p, r);
 }
 

@@ -14,6 +14,7 @@
 #include "vamir/topology/seed.h"
 
 using namespace vamir;
+using namespace vamir::analysis;
 using namespace vamir::levelset;
 
 namespace {

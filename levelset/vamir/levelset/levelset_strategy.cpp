@@ -13,7 +13,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 LevelSetStrategy::LevelSetStrategy(const EvolutionParameters& parameters,
                                    const LevelSetOptions& defaults)
-    : options_(levelset_options(parameters, defaults)), subdivisions_(parameters.subdivisions) {}
+    : options_(levelset_options(parameters, defaults)) {}
 
 StrategyResult LevelSetStrategy::evolve(const Problem& problem, const Seed& seed,
                                         const Observer& observer) const {
@@ -39,13 +39,12 @@ StrategyResult LevelSetStrategy::evolve(const Problem& problem, const Seed& seed
 
 ParameterList LevelSetStrategy::parameters() const {
   const LevelSetOptions& o = options_;
-  return {{"D", subdivisions_},
-          {"alpha", o.alpha},
+  return {{"alpha", o.alpha},
           {"beta", o.beta},
           {"tolerance", o.tolerance},
           {"max_sweeps", o.max_steps},
           {"random_seed", double(o.random_seed)},
-          {"R", o.resolution > 0 ? o.resolution : subdivisions_},
+          {"R", o.resolution},  // 0: R = D, the Seed's
           {"half_width", o.half_width},
           {"max_step", o.max_step},
           {"normalize_iterations", o.normalize_iterations},

@@ -29,7 +29,6 @@ class LevelSetStrategy : public Strategy {
 
  private:
   LevelSetOptions options_;
-  int subdivisions_ = 5;
 };
 
 /// Adds "levelset" to `registry`. Its factory maps the EvolutionParameters over `defaults`, so a

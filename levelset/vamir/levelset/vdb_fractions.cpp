@@ -22,7 +22,7 @@
 #include "vamir/limits.h"
 #include "vamir/validate.h"
 
-namespace vamir {
+namespace vamir::levelset {
 namespace {
 
 constexpr std::string_view material_prefix = "vf_";
@@ -377,4 +377,4 @@ void write_vdb_fractions(const Problem& problem, const std::string& path) {
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::levelset

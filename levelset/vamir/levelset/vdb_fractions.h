@@ -30,7 +30,7 @@
 
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::levelset {
 
 /// Reads a .vdb fraction file and validates it (vamir::validate).
 /// \throw InputError, with a one-line message starting with `path`, when OpenVDB cannot read the
@@ -47,4 +47,4 @@ Problem read_vdb_fractions(const std::string& path);
 /// duplicate or empty names) or the file cannot be written.
 void write_vdb_fractions(const Problem& problem, const std::string& path);
 
-}  // namespace vamir
+}  // namespace vamir::levelset

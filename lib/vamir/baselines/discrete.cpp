@@ -8,7 +8,7 @@
 #include "vamir/topology/seed_mesh.h"
 #include "vamir/topology/subcell_placement.h"
 
-namespace vamir::mesh {
+namespace vamir::inline baselines {
 namespace {
 
 constexpr int max_subdivisions = 64;
@@ -68,7 +68,6 @@ Reconstruction discrete_reconstruction(const Problem& problem, const DiscreteOpt
 }
 
 DiscreteStrategy::DiscreteStrategy(const EvolutionParameters& parameters) {
-  options_.subdivisions = parameters.subdivisions;
   options_.random_seed = parameters.random_seed;
   if (parameters.max_sweeps) options_.max_sweeps = *parameters.max_sweeps;
   check(options_);
@@ -91,8 +90,7 @@ StrategyResult DiscreteStrategy::evolve(const Problem& problem, const Seed& seed
 }
 
 ParameterList DiscreteStrategy::parameters() const {
-  return {{"D", options_.subdivisions},
-          {"random_seed", double(options_.random_seed)},
+  return {{"random_seed", double(options_.random_seed)},
           {"max_sweeps", options_.max_sweeps}};
 }
 
@@ -102,4 +100,4 @@ void register_discrete_strategy(StrategyRegistry& registry) {
   });
 }
 
-}  // namespace vamir::mesh
+}  // namespace vamir::baselines

@@ -10,7 +10,7 @@
 #include "vamir/topology/seed.h"
 #include "vamir/strategy/strategy.h"
 
-namespace vamir::mesh {
+namespace vamir::inline baselines {
 
 struct DiscreteOptions {
   int subdivisions = 5;           ///< D: subcells per cell axis (paper section 7: D = 5)
@@ -53,4 +53,4 @@ class DiscreteStrategy : public Strategy {
 /// Adds "discrete" to `registry`.
 void register_discrete_strategy(StrategyRegistry& registry);
 
-}  // namespace vamir::mesh
+}  // namespace vamir::baselines

@@ -8,15 +8,15 @@
 #include <utility>
 
 #include "vamir/error.h"
-#include "vamir/geometry/polyhedral_complex.h"
+#include "vamir/geometry/detail/polyhedral_complex.h"
 
-namespace vamir {
+namespace vamir::inline baselines {
 namespace {
 
-using detail::Facet;
-using detail::FacetKind;
-using detail::PolyComplex;
-using detail::PolygonSoup;
+using geometry::detail::Facet;
+using geometry::detail::FacetKind;
+using geometry::detail::PolyComplex;
+using geometry::detail::PolygonSoup;
 
 constexpr CellIndex cells_per_chunk = 1024;
 
@@ -97,7 +97,7 @@ void make_tetrahedron(const Grid& grid, const CellCoord& cell, const Box& box,
   const std::size_t m = cv.materials.size();
   cx.clear(int(m));
   int order[4] = {tet[0], tet[1], tet[2], tet[3]};
-  const auto at = [&](int c) { return detail::box_corner(box, c); };
+  const auto at = [&](int c) { return geometry::detail::box_corner(box, c); };
   const Vec3 a = at(order[0]);
   if (dot(at(order[1]) - a, cross(at(order[2]) - a, at(order[3]) - a)) < 0)
     std::swap(order[2], order[3]);
@@ -119,7 +119,7 @@ void make_prism(const Grid& grid, const CellCoord& cell, const Box& box, const C
   cx.clear(int(m));
   for (int level = 0; level < 2; ++level)
     for (int c : tri) {
-      Vec3 p = detail::box_corner(box, c);
+      Vec3 p = geometry::detail::box_corner(box, c);
       p.z = level ? box.hi.z : box.lo.z;
       cx.add_point(p, cv.values.data() + std::size_t(c) * m);
     }
@@ -194,7 +194,7 @@ void emit(const PolyComplex& cx, const CornerValues& cv, int dimension, double z
       case FacetKind::domain:
         break;
     }
-    detail::add_to_soup(cx, f, back, front, dimension, z_bottom, soup);
+    geometry::detail::add_to_soup(cx, f, back, front, dimension, z_bottom, soup);
   }
 }
 
@@ -211,7 +211,7 @@ void reconstruct_cell(const Grid& grid, const Fractions& source, CellIndex c, Ou
         const bool at_boundary =
             direction % 2 ? cell[axis] == grid.cells()[axis] - 1 : cell[axis] == 0;
         if (at_boundary)
-          detail::add_box_face(box, direction, cv.materials[0], outside_material, grid.dimension,
+          geometry::detail::add_box_face(box, direction, cv.materials[0], outside_material, grid.dimension,
                                chunk.soup);
       }
     return;
@@ -323,7 +323,7 @@ IsosurfaceResult isosurface(const Problem& problem, const IsosurfaceOptions& opt
   std::vector<PolygonSoup> soups;
   soups.reserve(chunks.size());
   for (Chunk& chunk : chunks) soups.push_back(std::move(chunk.soup));
-  result.reconstruction = detail::assemble_reconstruction(problem.grid.dimension, soups);
+  result.reconstruction = geometry::detail::assemble_reconstruction(problem.grid.dimension, soups);
   result.reconstruction.materials = problem.materials;
   return result;
 }
@@ -355,4 +355,4 @@ void register_isosurface_strategies(StrategyRegistry& registry) {
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::baselines

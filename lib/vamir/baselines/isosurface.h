@@ -9,7 +9,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/strategy/strategy.h"
 
-namespace vamir {
+namespace vamir::inline baselines {
 
 struct IsosurfaceOptions {
   /// VisIt's iterations: each one reconstructs, measures every cell's reconstructed fractions r
@@ -69,4 +69,4 @@ class IsosurfaceStrategy : public Strategy {
 /// Adds "isosurface" and "isosurface-iterated" to `registry`.
 void register_isosurface_strategies(StrategyRegistry& registry);
 
-}  // namespace vamir
+}  // namespace vamir::baselines

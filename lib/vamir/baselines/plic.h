@@ -3,12 +3,12 @@
 // every mixed cell one plane per material, normal to the material's fraction gradient and placed so
 // the cut volume equals the fraction exactly; three or more materials by onion-skin peeling. It
 // preserves every fraction but is discontinuous across cells, so besides the metric (score.h) it
-// is measured by its crack, interface_mismatch.
+// is measured by its crack, metric/interface_mismatch.h.
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 #include "vamir/strategy/strategy.h"
 
-namespace vamir {
+namespace vamir::inline baselines {
 
 struct PlicOptions {
   /// The plane's root find stops when |cut volume - fraction * cell volume| is at most this many
@@ -42,19 +42,6 @@ struct PlicOptions {
 /// \throw UsageError when volume_tolerance is not positive.
 Reconstruction plic(const Problem& problem, const PlicOptions& options = {});
 
-/// PLIC's crack: the measure (length in 2D, area in 3D, world units) of the cell faces inside the
-/// domain on which the two neighbouring cells' reconstructions disagree. Only one-sided faces
-/// (exactly one of front and back outside_material) lying exactly in an interior grid plane
-/// count: each covers its side of that plane with its material; the result sums, over the grid
-/// faces, the measure where both sides are covered with different materials. It is 0 for any
-/// reconstruction without such faces (every watertight one: explicit, isosurface, the seed mesh),
-/// and for PLIC on a planar interface whose normal Youngs' stencil recovers exactly (to rounding),
-/// and positive where a curved interface breaks across cell faces.
-/// \pre each side of a grid face is covered by non-overlapping faces (true of PLIC).
-/// \throw UsageError when the reconstruction's dimension differs from the grid's or a face names
-/// a vertex that does not exist.
-double interface_mismatch(const Reconstruction& reconstruction, const Grid& grid);
-
 /// PLIC behind the Strategy interface, "plic". Ignores the Seed and every evolution parameter.
 class PlicStrategy : public Strategy {
  public:
@@ -70,4 +57,4 @@ class PlicStrategy : public Strategy {
 /// Adds "plic" to `registry`.
 void register_plic_strategy(StrategyRegistry& registry);
 
-}  // namespace vamir
+}  // namespace vamir::baselines

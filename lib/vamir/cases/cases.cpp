@@ -17,7 +17,7 @@
 #include "vamir/limits.h"
 #include "vamir/validate.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 // How the resolution N sizes a case's grid.
@@ -149,4 +149,4 @@ Problem generate_case(const std::string& name, const CaseOptions& options) {
   return problem;
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

@@ -11,7 +11,7 @@
 
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 
 struct CaseOptions {
   int resolution = 0;             ///< cells per axis; 0: the case's default (heightfield: x and y)
@@ -36,4 +36,4 @@ std::string case_description(const std::string& name);
 /// \throw InputError when the letter-a case cannot read its font.
 Problem generate_case(const std::string& name, const CaseOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::cases

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <span>
 
-namespace vamir::generators {
+namespace vamir::inline cases::generators {
 namespace {
 
 void clean(std::vector<MaterialFraction>& cell) {
@@ -89,4 +89,4 @@ Fractions collect_fractions(const Grid& grid, int materials, CellFractions cell_
   return Fractions::from_cells(std::move(cells));
 }
 
-}  // namespace vamir::generators
+}  // namespace vamir::cases::generators

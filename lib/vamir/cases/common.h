@@ -10,7 +10,7 @@
 #include "vamir/grid.h"
 #include "vamir/problem.h"
 
-namespace vamir::generators {
+namespace vamir::inline cases::generators {
 
 /// Fractions below this are rounding noise of exact volumes (of cells the model only grazes) and
 /// are dropped; the cell is then renormalized.
@@ -41,4 +41,4 @@ Problem heightfield_case(int resolution);
 Problem swirler_case(int resolution);
 Problem voronoi_case(int resolution, int sites, std::uint64_t seed);
 
-}  // namespace vamir::generators
+}  // namespace vamir::cases::generators

@@ -8,7 +8,7 @@
 #include "vamir/cases/common.h"
 #include "vamir/cases/models.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 double bump(double x, double y, double cx, double cy, double sigma) {
@@ -86,4 +86,4 @@ Problem generators::heightfield_case(int resolution) {
   return p;
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

@@ -7,7 +7,7 @@
 #include "vamir/cases/measure.h"
 #include "vamir/cases/models.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 
 std::array<Disk, 2> models::junction_disks() {
   // Centres placed so the circles cross nearly at right angles, the first leaving the square
@@ -43,4 +43,4 @@ Problem junction_case(int resolution) {
 }
 
 }  // namespace generators
-}  // namespace vamir
+}  // namespace vamir::cases

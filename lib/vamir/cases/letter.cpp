@@ -17,7 +17,7 @@
 #include "vamir/cases/models.h"
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 const std::string letter_source = "case letter-a";
@@ -209,4 +209,4 @@ Problem generators::letter_a_case(int resolution) {
   return p;
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

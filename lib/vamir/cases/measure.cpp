@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 // Extended precision: the eight corner terms of a small box are each as large as the ball, so
@@ -206,4 +206,4 @@ double disk_rectangle_area(const Rect& rect, const Disk& disk) {
   return disks_rectangle_area(rect, std::span<const Disk>(&disk, 1));
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

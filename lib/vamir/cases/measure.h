@@ -6,7 +6,7 @@
 #include "vamir/grid.h"
 #include "vamir/vec.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 
 /// Volume of the intersection of the ball (centre, radius) with an axis-aligned box.
 /// Closed form: inclusion-exclusion over the box's corners of the volume of the ball beyond
@@ -37,4 +37,4 @@ double disks_rectangle_area(const Rect& rect, std::span<const Disk> disks);
 /// Area of the intersection of a rectangle with one disk.
 double disk_rectangle_area(const Rect& rect, const Disk& disk);
 
-}  // namespace vamir
+}  // namespace vamir::cases

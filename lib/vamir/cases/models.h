@@ -12,7 +12,7 @@
 #include "vamir/grid.h"
 #include "vamir/vec.h"
 
-namespace vamir::models {
+namespace vamir::inline cases::models {
 
 // sphere-box (Fig. 10, top): materials empty, box, sphere; the sphere wins where they overlap.
 inline constexpr Box sphere_box_box{{0.2, 0.2, 0.2}, {0.6, 0.6, 0.6}};
@@ -95,4 +95,4 @@ inline constexpr const char* letter_font_file = "/usr/share/fonts/truetype/dejav
 /// flattened to within 1e-10. \throw InputError when the font file is missing or unreadable.
 std::vector<std::vector<Vec3>> letter_a_outline(const std::string& font_file = letter_font_file);
 
-}  // namespace vamir::models
+}  // namespace vamir::cases::models

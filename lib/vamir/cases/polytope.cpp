@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cassert>
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 // The slot of `vertex` among the neighbours of `of`.
@@ -134,4 +134,4 @@ double clipped_box_volume(const Box& box, std::span<const HalfSpace> half_spaces
   return polytope.volume();
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

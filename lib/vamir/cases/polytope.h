@@ -10,7 +10,7 @@
 #include "vamir/grid.h"
 #include "vamir/vec.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 
 /// The closed half-space of points p with dot(normal, p) <= offset (world units; the normal need
 /// not be unit length).
@@ -45,4 +45,4 @@ class ConvexPolytope {
 /// Volume of the box cut by every half-space.
 double clipped_box_volume(const Box& box, std::span<const HalfSpace> half_spaces);
 
-}  // namespace vamir
+}  // namespace vamir::cases

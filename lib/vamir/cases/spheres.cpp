@@ -6,7 +6,7 @@
 #include "vamir/cases/measure.h"
 #include "vamir/cases/models.h"
 
-namespace vamir::generators {
+namespace vamir::inline cases::generators {
 namespace {
 
 double overlap(double lo0, double hi0, double lo1, double hi1) {
@@ -86,4 +86,4 @@ Problem bubble_case(int resolution) {
   return p;
 }
 
-}  // namespace vamir::generators
+}  // namespace vamir::cases::generators

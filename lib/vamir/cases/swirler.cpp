@@ -11,7 +11,7 @@
 #include "vamir/cases/models.h"
 #include "vamir/cases/polytope.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 double overlap(double lo0, double hi0, double lo1, double hi1) {
@@ -129,4 +129,4 @@ Problem generators::swirler_case(int resolution) {
   return p;
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

@@ -14,7 +14,7 @@
 #include "vamir/cases/models.h"
 #include "vamir/cases/polytope.h"
 
-namespace vamir {
+namespace vamir::inline cases {
 namespace {
 
 double squared_distance(const Vec3& a, const Vec3& b) { return dot(a - b, a - b); }
@@ -187,4 +187,4 @@ Problem generators::voronoi_case(int resolution, int site_count, std::uint64_t s
   return p;
 }
 
-}  // namespace vamir
+}  // namespace vamir::cases

@@ -7,7 +7,7 @@
 
 #include "vamir/geometry/detail/axis_split.h"
 
-namespace vamir {
+namespace vamir::inline geometry {
 namespace {
 
 using detail::Side;
@@ -245,4 +245,4 @@ void clip_triangle(const Grid& grid, const std::array<Vec3, 3>& tri, CellVolumeV
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::geometry

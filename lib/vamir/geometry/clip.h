@@ -7,7 +7,7 @@
 #include "vamir/grid.h"
 #include "vamir/vec.h"
 
-namespace vamir {
+namespace vamir::inline geometry {
 
 /// Receives (cell, signed volume of the simplex's part inside that cell), world units.
 using CellVolumeVisitor = FunctionRef<void(CellIndex, double)>;
@@ -34,4 +34,4 @@ void clip_tetrahedron(const Grid& grid, const std::array<Vec3, 4>& tet, CellVolu
 /// counter-clockwise.
 void clip_triangle(const Grid& grid, const std::array<Vec3, 3>& tri, CellVolumeVisitor visit);
 
-}  // namespace vamir
+}  // namespace vamir::geometry

@@ -1,4 +1,4 @@
-#include "vamir/geometry/polyhedral_complex.h"
+#include "vamir/geometry/detail/polyhedral_complex.h"
 
 #include <algorithm>
 #include <bit>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <unordered_map>
 
-namespace vamir::detail {
+namespace vamir::inline geometry::detail {
 namespace {
 
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
@@ -409,4 +409,4 @@ Reconstruction assemble_reconstruction(int dimension, std::span<const PolygonSou
   return r;
 }
 
-}  // namespace vamir::detail
+}  // namespace vamir::geometry::detail

@@ -2,7 +2,7 @@
 
 #include <array>
 
-namespace vamir {
+namespace vamir::inline io::detail {
 namespace {
 
 constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -82,4 +82,4 @@ std::optional<std::size_t> Base64Reader::read(std::uint8_t* out, std::size_t siz
   return std::nullopt;
 }
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -13,7 +13,8 @@
 #include "vamir/io/detail/vtk_legacy.h"
 #include "vamir/io/detail/vtk_xml.h"
 
-namespace vamir {
+namespace vamir::inline io {
+using namespace vamir::io::detail;  // the parsers of io/detail
 namespace {
 
 constexpr std::string_view fractions_array = "fractions";
@@ -307,4 +308,4 @@ WriteOptions::Layout layout_from_name(std::string_view name) {
                    "'; known: array_per_material, multi_component");
 }
 
-}  // namespace vamir
+}  // namespace vamir::io

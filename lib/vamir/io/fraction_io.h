@@ -41,7 +41,7 @@
 
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::inline io {
 
 enum class FractionFormat {
   automatic,   ///< chosen from the path's extension (see format_for_path)
@@ -97,4 +97,4 @@ std::string_view layout_name(WriteOptions::Layout layout);
 /// \throw UsageError naming the known names for an unknown one.
 WriteOptions::Layout layout_from_name(std::string_view name);
 
-}  // namespace vamir
+}  // namespace vamir::io

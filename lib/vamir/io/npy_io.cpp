@@ -17,7 +17,8 @@
 #include "vamir/validate.h"
 #include "vamir/io/detail/vtk_dataset.h"
 
-namespace vamir {
+namespace vamir::inline io {
+using namespace vamir::io::detail;  // the parsers of io/detail
 namespace {
 
 constexpr std::string_view npy_magic = "\x93NUMPY";
@@ -377,4 +378,4 @@ void write_npy_fractions(const Problem& problem, const std::string& path) {
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::io

@@ -22,7 +22,7 @@
 #include "vamir/problem.h"
 #include "vamir/vec.h"
 
-namespace vamir {
+namespace vamir::inline io {
 
 struct NpyReadOptions {
   Vec3 origin{0, 0, 0};   ///< world position of the grid's lowest corner (2D: z ignored)
@@ -45,4 +45,4 @@ Problem read_npy_fractions(const std::string& path, const NpyReadOptions& option
 /// grid or the file cannot be written.
 void write_npy_fractions(const Problem& problem, const std::string& path);
 
-}  // namespace vamir
+}  // namespace vamir::io

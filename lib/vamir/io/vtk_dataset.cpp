@@ -9,7 +9,7 @@
 #include "vamir/error.h"
 #include "vamir/limits.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 namespace {
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : (axis == 1 ? "y" : "z"); }
@@ -158,4 +158,4 @@ std::string format_double(double value) {
   return std::string(buffer, result.ptr);
 }
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

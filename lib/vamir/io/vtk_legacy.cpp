@@ -10,7 +10,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 namespace {
 
 constexpr std::string_view legacy_magic = "# vtk DataFile Version";
@@ -551,4 +551,4 @@ void write_vtk_legacy(const VtkCellDataOut& data, LegacyEncoding encoding, std::
   LegacyWriter(out, encoding).write(data);
 }
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -13,7 +13,7 @@
 #include "vamir/error.h"
 #include "vamir/io/detail/xml.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 namespace {
 
 // zlib cannot expand data by more than about this factor, which bounds what compressed blocks
@@ -582,4 +582,4 @@ void write_vtk_xml(const VtkCellDataOut& data, XmlDataset dataset, XmlEncoding e
   XmlWriter(out, dataset, encoding).write(data);
 }
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -4,7 +4,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 namespace {
 
 // Deeper nesting than VTK files ever have means a malformed or hostile file.
@@ -212,4 +212,4 @@ XmlElement parse_xml(std::string_view input, const std::string& source, std::str
   return Parser(input, source, stop_at).document();
 }
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

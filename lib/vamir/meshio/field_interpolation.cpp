@@ -10,7 +10,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline meshio {
 namespace {
 
 /// The two cell centres around a coordinate along one axis and the weight of the upper one.
@@ -142,4 +142,4 @@ std::vector<double> face_cell_values(const Grid& grid, const Reconstruction& rec
   return values;
 }
 
-}  // namespace vamir
+}  // namespace vamir::meshio

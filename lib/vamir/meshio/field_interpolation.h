@@ -9,7 +9,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/meshio/reconstruction_io.h"
 
-namespace vamir {
+namespace vamir::inline meshio {
 
 /// The named cell fields of `problem` at every point of `reconstruction`, one DataArray per name
 /// (named after the field, in the order asked). A field's values sit at the cell centres; a point
@@ -32,4 +32,4 @@ std::vector<DataArray> interpolate_fields(const Problem& problem,
 std::vector<double> face_cell_values(const Grid& grid, const Reconstruction& reconstruction,
                                      const std::vector<double>& cell_values);
 
-}  // namespace vamir
+}  // namespace vamir::meshio

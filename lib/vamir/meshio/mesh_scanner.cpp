@@ -5,7 +5,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
@@ -200,4 +200,4 @@ std::string format_real(double value) {
   return std::string(buffer, result.ptr);
 }
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

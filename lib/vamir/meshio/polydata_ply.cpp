@@ -13,7 +13,7 @@
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 namespace {
 
 enum class PlyType { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
@@ -396,4 +396,4 @@ void write_ply(const PolyData& data, std::ostream& out, Encoding encoding) {
   PlyWriter(out, encoding).write(data);
 }
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

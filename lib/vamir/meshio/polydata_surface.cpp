@@ -7,7 +7,7 @@
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 namespace {
 
 // The words of the next line holding data, with `#` comments cut off; empty at the end of the
@@ -363,4 +363,4 @@ PolyData read_stl(std::string_view bytes, const std::string& source) {
   return read_ascii_stl(s);
 }
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

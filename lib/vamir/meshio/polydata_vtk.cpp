@@ -11,7 +11,7 @@
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 namespace {
 
 enum class Kind { signed_integer, unsigned_integer, real, bit, text };
@@ -595,4 +595,4 @@ void write_vtk_legacy(const PolyData& data, std::ostream& out, Encoding encoding
   LegacyWriter(out, encoding).write(data);
 }
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

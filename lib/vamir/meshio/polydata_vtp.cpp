@@ -19,7 +19,8 @@
 #include "vamir/io/detail/vtk_dataset.h"
 #include "vamir/io/detail/xml.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
+using namespace vamir::io::detail;  // the parsers of io/detail
 namespace {
 
 using Element = XmlElement;
@@ -673,4 +674,4 @@ void write_vtp(const PolyData& data, std::ostream& out, Encoding encoding,
   VtpWriter(out, encoding, compression).write(data);
 }
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

@@ -17,10 +17,10 @@
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
 
-namespace vamir {
+namespace vamir::inline meshio {
 namespace {
 
-using polydata::PolyData;
+using detail::PolyData;
 
 constexpr std::string_view front_name = "front_material";
 constexpr std::string_view back_name = "back_material";
@@ -40,17 +40,17 @@ std::string read_file(const std::string& path) {
 PolyData parse(MeshFormat format, const std::string& bytes, const std::string& path) {
   switch (format) {
     case MeshFormat::vtk:
-      return polydata::read_vtk_legacy(bytes, path);
+      return detail::read_vtk_legacy(bytes, path);
     case MeshFormat::vtp:
-      return polydata::read_vtp(bytes, path);
+      return detail::read_vtp(bytes, path);
     case MeshFormat::ply:
-      return polydata::read_ply(bytes, path);
+      return detail::read_ply(bytes, path);
     case MeshFormat::obj:
-      return polydata::read_obj(bytes, path);
+      return detail::read_obj(bytes, path);
     case MeshFormat::off:
-      return polydata::read_off(bytes, path);
+      return detail::read_off(bytes, path);
     case MeshFormat::stl:
-      return polydata::read_stl(bytes, path);
+      return detail::read_stl(bytes, path);
   }
   return {};
 }
@@ -109,7 +109,7 @@ PolyData to_polydata(const Reconstruction& r, const MeshWriteOptions& options) {
   data.points = r.points;
   data.dimension = r.dimension;
   if (!r.materials.empty()) data.material_names = r.materials;
-  polydata::Cells& cells = r.dimension == 2 ? data.lines : data.polys;
+  detail::Cells& cells = r.dimension == 2 ? data.lines : data.polys;
   const std::size_t corners = r.dimension == 2 ? 2 : 3;
   cells.offsets.reserve(r.faces.size() + 1);
   cells.connectivity.reserve(corners * r.faces.size());
@@ -124,14 +124,14 @@ PolyData to_polydata(const Reconstruction& r, const MeshWriteOptions& options) {
     back.push_back(f.back);
   }
   for (const DataArray& a : options.point_arrays)
-    data.point_arrays.push_back({a.name, 1, polydata::ValueType::float64, a.values});
+    data.point_arrays.push_back({a.name, 1, detail::ValueType::float64, a.values});
   for (const DataArray& a : options.face_arrays)
-    data.cell_arrays.push_back({a.name, 1, polydata::ValueType::float64, a.values});
+    data.cell_arrays.push_back({a.name, 1, detail::ValueType::float64, a.values});
   // The materials last: legacy and PLY files then end with them, so a cut file misses them.
   data.cell_arrays.push_back(
-      {std::string(front_name), 1, polydata::ValueType::int32, std::move(front)});
+      {std::string(front_name), 1, detail::ValueType::int32, std::move(front)});
   data.cell_arrays.push_back(
-      {std::string(back_name), 1, polydata::ValueType::int32, std::move(back)});
+      {std::string(back_name), 1, detail::ValueType::int32, std::move(back)});
   return data;
 }
 
@@ -147,7 +147,7 @@ class ReconstructionBuilder {
     r.dimension = dimension();
     check_points(r.dimension);
     check_array_lengths();
-    const polydata::Cells& cells = r.dimension == 2 ? data_.lines : data_.polys;
+    const detail::Cells& cells = r.dimension == 2 ? data_.lines : data_.polys;
     const std::vector<double>& front = materials(front_name);
     const std::vector<double>& back = materials(back_name);
     r.faces.resize(std::size_t(cells.count()));
@@ -171,9 +171,9 @@ class ReconstructionBuilder {
     }
     r.points = std::move(data_.points);
     if (data_.material_names) r.materials = std::move(*data_.material_names);
-    for (polydata::Array& a : data_.point_arrays)
+    for (detail::Array& a : data_.point_arrays)
       if (a.components == 1) file.point_arrays.push_back({std::move(a.name), std::move(a.values)});
-    for (polydata::Array& a : data_.cell_arrays)
+    for (detail::Array& a : data_.cell_arrays)
       if (a.components == 1 && a.name != front_name && a.name != back_name)
         file.face_arrays.push_back({std::move(a.name), std::move(a.values)});
     return file;
@@ -216,7 +216,7 @@ class ReconstructionBuilder {
     for (const auto& [arrays, count, kind] :
          {std::tuple{&data_.point_arrays, std::int64_t(data_.points.size()), "point"},
           std::tuple{&data_.cell_arrays, data_.cell_count(), "cell"}})
-      for (const polydata::Array& a : *arrays)
+      for (const detail::Array& a : *arrays)
         if (std::int64_t(a.values.size()) != count * a.components)
           fail(std::string(kind) + " array '" + a.name + "' has " +
                std::to_string(a.values.size()) + " values, but there are " + std::to_string(count) +
@@ -224,7 +224,7 @@ class ReconstructionBuilder {
   }
 
   const std::vector<double>& materials(std::string_view name) {
-    const polydata::Array* a = data_.cell_array(name);
+    const detail::Array* a = data_.cell_array(name);
     if (!a) fail("has no " + std::string(name) + " cell array");
     if (a->components != 1) fail(std::string(name) + " must have one component");
     const std::size_t names = data_.material_names ? data_.material_names->size() : 0;
@@ -232,7 +232,7 @@ class ReconstructionBuilder {
       const double m = a->values[c];
       if (!(m >= outside_material && m < max_materials && m == std::floor(m)))
         fail("face " + std::to_string(c) + " has " + std::string(name) + " " +
-             polydata::format_real(m) + ", not an integer in [-1, " +
+             detail::format_real(m) + ", not an integer in [-1, " +
              std::to_string(max_materials) + ")");
       if (data_.material_names && m >= double(names))
         fail("face " + std::to_string(c) + " has " + std::string(name) + " " +
@@ -416,16 +416,16 @@ void write_reconstruction(const Reconstruction& reconstruction, const std::strin
   write_atomically(path, [&](std::ostream& out) {
     switch (format) {
       case MeshFormat::vtk:
-        polydata::write_vtk_legacy(data, out, options.encoding);
+        detail::write_vtk_legacy(data, out, options.encoding);
         break;
       case MeshFormat::vtp:
-        polydata::write_vtp(data, out, options.encoding, options.compression);
+        detail::write_vtp(data, out, options.encoding, options.compression);
         break;
       case MeshFormat::ply:
-        polydata::write_ply(data, out, options.encoding);
+        detail::write_ply(data, out, options.encoding);
         break;
       default:
-        polydata::write_obj(data, out);
+        detail::write_obj(data, out);
         break;
     }
   });
@@ -446,9 +446,9 @@ void write_surface(const TriangleSurface& surface, const std::string& path, Enco
   }
   write_atomically(path, [&](std::ostream& out) {
     if (format == MeshFormat::ply)
-      polydata::write_ply(data, out, encoding);
+      detail::write_ply(data, out, encoding);
     else
-      polydata::write_obj(data, out);
+      detail::write_obj(data, out);
   });
 }
 
@@ -507,4 +507,4 @@ Reconstruction merge(std::vector<Reconstruction> parts) {
   return merged;
 }
 
-}  // namespace vamir
+}  // namespace vamir::meshio

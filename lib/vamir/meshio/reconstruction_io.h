@@ -29,7 +29,7 @@
 
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::inline meshio {
 
 enum class MeshFormat { vtk, vtp, ply, obj, off, stl };
 
@@ -131,4 +131,4 @@ Reconstruction read_region(const std::string& path, MaterialId material, int dim
 /// \throw UsageError when the parts differ in dimension or give different names to one id.
 Reconstruction merge(std::vector<Reconstruction> parts);
 
-}  // namespace vamir
+}  // namespace vamir::meshio

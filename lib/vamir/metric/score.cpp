@@ -14,12 +14,12 @@
 #include "vamir/error.h"
 #include "vamir/limits.h"
 
-namespace vamir {
+namespace vamir::inline metric {
 namespace {
 
-using detail::Polygon;
-using detail::Segment;
-using detail::Side;
+using geometry::detail::Polygon;
+using geometry::detail::Segment;
+using geometry::detail::Side;
 
 // Fixed work units, so that every sum runs in the same order whatever the thread count.
 constexpr std::size_t faces_per_chunk = 4096;
@@ -140,11 +140,11 @@ void add_column_piece(const Grid& grid, const Columns& columns, const Piece& pie
       free_slot ^= 1;
     }
   } else {
-    first = detail::locate(grid, axis, lo);
+    first = geometry::detail::locate(grid, axis, lo);
     if (first > 0) sink.below(column, first - 1, projected_measure(piece));
   }
   const int last =
-      hi >= z.back() ? columns.layers - 1 : detail::cell_span(grid, axis, z[first], hi).second;
+      hi >= z.back() ? columns.layers - 1 : geometry::detail::cell_span(grid, axis, z[first], hi).second;
   for (int k = first; k <= last; ++k) {
     const double dz = z[k + 1] - z[k];
     double value = 0;
@@ -175,8 +175,8 @@ void add_triangle(const Grid& grid, const Columns& columns, const Vec3& a, const
   triangle.push(b);
   triangle.push(c);
   const std::int64_t nx = grid.cells()[0];
-  detail::slice(grid, 0, triangle, [&](const Polygon& strip, int i) {
-    detail::slice(grid, 1, strip, [&](const Polygon& piece, int j) {
+  geometry::detail::slice(grid, 0, triangle, [&](const Polygon& strip, int i) {
+    geometry::detail::slice(grid, 1, strip, [&](const Polygon& piece, int j) {
       add_column_piece(grid, columns, piece, i + nx * j, sink);
     });
   });
@@ -186,7 +186,7 @@ void add_segment(const Grid& grid, const Columns& columns, const Vec3& p, const 
                  FaceSink& sink) {
   if (p.x == q.x) return;  // vertical: no volume
   const Segment segment{{p.x, p.y, 0}, {q.x, q.y, 0}};
-  detail::slice(grid, 0, segment, [&](const Segment& piece, int i) {
+  geometry::detail::slice(grid, 0, segment, [&](const Segment& piece, int i) {
     add_column_piece(grid, columns, piece, i, sink);
   });
 }
@@ -714,4 +714,4 @@ double mean_normal_angle(const Reconstruction& r) {
   return count > 0 ? sum / double(count) : 0.0;
 }
 
-}  // namespace vamir
+}  // namespace vamir::metric

@@ -9,7 +9,7 @@
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::inline metric {
 
 /// Per cell, the volume (world units; area in 2D) of each material's region inside it, stored
 /// sparsely (CSR, sorted by material within a cell; volumes of exactly 0 omitted). Only materials
@@ -91,4 +91,4 @@ Score score(const Problem& problem, const Reconstruction& reconstruction,
 /// \throw UsageError when a face names a vertex that does not exist.
 double mean_normal_angle(const Reconstruction& reconstruction);
 
-}  // namespace vamir
+}  // namespace vamir::metric

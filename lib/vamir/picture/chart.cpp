@@ -10,7 +10,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 namespace {
 
 constexpr Rgb white{255, 255, 255};
@@ -191,4 +191,4 @@ Image labelled_strip(const std::vector<std::pair<std::string, Image>>& images,
   return strip;
 }
 
-}  // namespace vamir
+}  // namespace vamir::picture

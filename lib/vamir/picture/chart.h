@@ -8,7 +8,7 @@
 
 #include "vamir/picture/picture.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 
 struct ChartBar {
   std::string label;
@@ -41,4 +41,4 @@ Image log_bar_chart(const std::vector<ChartBar>& bars, const ChartOptions& optio
 Image labelled_strip(const std::vector<std::pair<std::string, Image>>& images,
                      const ChartOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::picture

@@ -6,7 +6,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 namespace {
 
 /// How far the grid lines darken the cells under them.
@@ -89,4 +89,4 @@ Image render_fractions(const Problem& problem, const FractionPictureOptions& opt
   return image;
 }
 
-}  // namespace vamir
+}  // namespace vamir::picture

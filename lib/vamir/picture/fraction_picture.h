@@ -5,7 +5,7 @@
 #include "vamir/picture/picture.h"
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 
 struct FractionPictureOptions {
   int pixels_per_cell = 24;  ///< pixels along the shorter mean cell side; in [1, 1024]
@@ -19,4 +19,4 @@ struct FractionPictureOptions {
 /// \throw UsageError when an option is out of range (the slice beyond the grid's layers).
 Image render_fractions(const Problem& problem, const FractionPictureOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::picture

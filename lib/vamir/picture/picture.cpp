@@ -13,7 +13,7 @@
 #include "vamir/error.h"
 #include "vamir/limits.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 namespace {
 
 static_assert(sizeof(Rgb) == 3, "Image::pixels is handed to libpng as packed RGB bytes");
@@ -652,4 +652,4 @@ std::int64_t write_picture_2d(const Problem& problem, const Reconstruction& reco
   return image.defect_pixels;
 }
 
-}  // namespace vamir
+}  // namespace vamir::picture

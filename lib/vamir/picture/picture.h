@@ -10,7 +10,7 @@
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 
 /// How the regions are filled.
 enum class PictureColoring {
@@ -85,4 +85,4 @@ std::int64_t write_picture_2d(const Problem& problem, const Reconstruction& reco
                               const std::string& path, const PictureOptions& options = {},
                               const std::vector<double>* cell_error = nullptr);
 
-}  // namespace vamir
+}  // namespace vamir::picture

@@ -13,7 +13,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 namespace {
 
 constexpr Rgb white{255, 255, 255};
@@ -425,4 +425,4 @@ std::vector<PlotSeries> read_trace(const std::string& path) {
   return series;
 }
 
-}  // namespace vamir
+}  // namespace vamir::picture

@@ -6,7 +6,7 @@
 
 #include "vamir/picture/picture.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 
 /// The font the plots use unless told otherwise (Debian package fonts-dejavu-core).
 inline constexpr const char* default_plot_font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -49,4 +49,4 @@ Image plot_series(const std::vector<PlotSeries>& series, const PlotOptions& opti
 /// number.
 std::vector<PlotSeries> read_trace(const std::string& path);
 
-}  // namespace vamir
+}  // namespace vamir::picture

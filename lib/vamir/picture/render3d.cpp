@@ -8,7 +8,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
@@ -273,4 +273,4 @@ Image render_3d(const Reconstruction& reconstruction, const Render3dOptions& opt
   return downsample(raster, options);
 }
 
-}  // namespace vamir
+}  // namespace vamir::picture

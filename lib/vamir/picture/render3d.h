@@ -8,7 +8,7 @@
 #include "vamir/picture/picture.h"
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::inline picture {
 
 enum class SurfaceColoring {
   materials,    ///< each face in the colour (material_color) of the material behind it, as seen
@@ -51,4 +51,4 @@ struct Render3dOptions {
 Image render_3d(const Reconstruction& reconstruction, const Render3dOptions& options = {},
                 const std::vector<double>* face_values = nullptr);
 
-}  // namespace vamir
+}  // namespace vamir::picture

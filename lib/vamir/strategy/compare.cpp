@@ -4,10 +4,10 @@
 #include <chrono>
 #include <memory>
 
-#include "vamir/baselines/plic.h"
+#include "vamir/metric/interface_mismatch.h"
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline strategy {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -31,21 +31,21 @@ Comparison compare_strategies(const Problem& problem, const StrategyRegistry& re
 
   Comparison comparison;
   auto start = std::chrono::steady_clock::now();
-  SeedOptions seed_options;
-  seed_options.subdivisions = options.parameters.subdivisions;
-  seed_options.random_seed = options.parameters.random_seed;
-  const Seed labels = seed(problem, seed_options);
+  throw_if_cancelled(options.cancel);
+  const Seed labels = seed(problem, options.seed);
   comparison.seed_seconds = seconds_since(start);
   comparison.subdivisions = labels.subdivisions;
   comparison.seed_statistics = labels.statistics;
 
   for (const std::unique_ptr<Strategy>& strategy : strategies) {
+    throw_if_cancelled(options.cancel);
     if (options.starting) options.starting(strategy->name());
     ComparisonRow row;
     row.strategy = strategy->name();
-    row.parameters = strategy->parameters();
+    row.parameters = {{"D", labels.subdivisions}};
+    for (const auto& parameter : strategy->parameters()) row.parameters.push_back(parameter);
     start = std::chrono::steady_clock::now();
-    StrategyResult result = strategy->evolve(problem, labels);
+    StrategyResult result = strategy->evolve(problem, labels, cancellable({}, options.cancel));
     row.seconds = seconds_since(start);
     row.iterations = result.iterations;
     Reconstruction& mesh = result.reconstruction;
@@ -59,4 +59,4 @@ Comparison compare_strategies(const Problem& problem, const StrategyRegistry& re
   return comparison;
 }
 
-}  // namespace vamir
+}  // namespace vamir::strategy

@@ -11,9 +11,10 @@
 #include "vamir/reconstruction.h"
 #include "vamir/metric/score.h"
 #include "vamir/topology/seed.h"
+#include "vamir/strategy/cancellation.h"
 #include "vamir/strategy/strategy.h"
 
-namespace vamir {
+namespace vamir::inline strategy {
 
 /// Whether the rows keep their reconstructions (for pictures; they can be large).
 enum class KeepMeshes { no, yes };
@@ -21,11 +22,16 @@ enum class KeepMeshes { no, yes };
 struct ComparisonOptions {
   /// Strategy names in the order to run; empty: every registered one, in registration order.
   std::vector<std::string> strategies;
-  /// Given to every strategy's factory; subdivisions and random_seed also make the one Seed.
+  /// The one Seed every strategy receives: D, the Potts model's random seed.
+  SeedOptions seed;
+  /// Given to every strategy's factory.
   EvolutionParameters parameters;
   KeepMeshes keep_meshes = KeepMeshes::no;
   /// Called with a strategy's name before it runs (progress display); may be empty.
   std::function<void(const std::string&)> starting;
+  /// When given and set, the comparison stops between strategies or at the end of a sweep by
+  /// throwing Cancelled.
+  const CancelFlag* cancel = nullptr;
 };
 
 struct ComparisonRow {
@@ -35,7 +41,7 @@ struct ComparisonRow {
   double interface_mismatch = 0;  ///< baseline_plic.h: the crack across cell faces, world units
   double seconds = 0;             ///< wall time of Strategy::evolve
   int iterations = 0;
-  ParameterList parameters;
+  ParameterList parameters;       ///< D of the Seed, then the strategy's effective parameters
   Reconstruction reconstruction;  ///< only with KeepMeshes::yes
 };
 
@@ -46,7 +52,7 @@ struct Comparison {
   std::vector<ComparisonRow> rows;
 };
 
-/// Computes one Seed (vamir::seed with D = parameters.subdivisions and the random seed), then
+/// Computes one Seed (vamir::seed with options.seed), then
 /// runs each strategy on (problem, Seed) and scores its output: the row's score is exactly
 /// score(problem, output), so every figure of every method comes from the same function.
 /// \throw UsageError on an unknown or repeated strategy name (before anything runs), and
@@ -54,4 +60,4 @@ struct Comparison {
 Comparison compare_strategies(const Problem& problem, const StrategyRegistry& registry,
                               const ComparisonOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::strategy

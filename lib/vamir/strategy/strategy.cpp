@@ -2,7 +2,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline strategy {
 
 void StrategyRegistry::add(const std::string& name, StrategyFactory factory) {
   if (name.empty()) throw UsageError("A strategy needs a non-empty name.");
@@ -31,4 +31,4 @@ std::vector<std::string> StrategyRegistry::names() const {
   return result;
 }
 
-}  // namespace vamir
+}  // namespace vamir::strategy

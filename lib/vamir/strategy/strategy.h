@@ -14,7 +14,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/topology/seed.h"
 
-namespace vamir {
+namespace vamir::inline strategy {
 
 /// One point of a convergence curve: the strategy's own estimate of the paper's E after a sweep.
 /// It comes from the strategy's bookkeeping and serves progress display only; reports take their
@@ -30,6 +30,14 @@ using Observer = std::function<void(const TracePoint&)>;
 
 /// A named list of parameter values, echoed into reports.
 using ParameterList = std::vector<std::pair<std::string, double>>;
+
+/// The value named `name` in `parameters`, if there is one.
+inline std::optional<double> find_parameter(const ParameterList& parameters,
+                                            const std::string& name) {
+  for (const auto& [key, value] : parameters)
+    if (key == name) return value;
+  return std::nullopt;
+}
 
 struct StrategyResult {
   Reconstruction reconstruction;
@@ -47,8 +55,7 @@ struct EvolutionParameters {
   std::optional<double> tau;        ///< subdivision threshold (paper section 5), cell units
   std::optional<double> tolerance;  ///< stop when the error estimate reaches this (fraction units)
   std::optional<int> max_sweeps;    ///< cap on iterations
-  std::uint64_t random_seed = 1;    ///< seed of every random choice
-  int subdivisions = 5;             ///< D, subcells per cell axis of the Seed (paper section 7)
+  std::uint64_t random_seed = 1;    ///< seed of the strategy's random choices
 };
 
 /// An evolution strategy: seed labels in, explicit interface mesh out.
@@ -85,4 +92,4 @@ class StrategyRegistry {
   std::vector<std::pair<std::string, StrategyFactory>> entries_;
 };
 
-}  // namespace vamir
+}  // namespace vamir::strategy

@@ -8,7 +8,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
 constexpr int max_subdivisions = 64;
@@ -219,4 +219,4 @@ std::size_t CaseTable::size() const {
   return entries_.size();
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -11,7 +11,7 @@
 
 #include "vamir/fractions.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 /// Whether rule-based marching may use an entry (3.2: "the case table might indicate ambiguity").
 enum class CaseAmbiguity : std::uint8_t {
@@ -74,4 +74,4 @@ class CaseTable {
   mutable std::unordered_map<std::uint32_t, CaseTableEntry> entries_;
 };
 
-}  // namespace vamir
+}  // namespace vamir::topology

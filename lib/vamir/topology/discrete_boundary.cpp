@@ -13,11 +13,11 @@
 #include "vamir/topology/detail/subcell_grid.h"
 #include "vamir/topology/subcell_placement.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
-using detail::neighbour_cell;
-using detail::SubcellGrid;
+using topology::detail::neighbour_cell;
+using topology::detail::SubcellGrid;
 
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ull;
@@ -270,7 +270,7 @@ MaterialId sliver_replacement(const Problem& problem, const Seed& seed, const Su
 /// on the labels before any change, so the result does not depend on the order.
 std::int64_t drop_isolated_slivers(const Problem& problem, Seed& seed) {
   const SubcellGrid sub(seed.grid.dimension, seed.subdivisions);
-  const std::vector<CellIndex> cells = detail::discrete_cells(seed);
+  const std::vector<CellIndex> cells = topology::detail::discrete_cells(seed);
   std::vector<std::vector<std::pair<int, MaterialId>>> changes(cells.size());
   tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t i) {
     for (int s = 0; s < sub.count; ++s)
@@ -328,7 +328,7 @@ std::vector<MaterialCount> subcell_counts(std::span<const MaterialFraction> cell
 
 std::int64_t potts_energy(const Seed& seed) {
   const SubcellGrid sub(seed.grid.dimension, seed.subdivisions);
-  const std::vector<CellIndex> cells = detail::discrete_cells(seed);
+  const std::vector<CellIndex> cells = topology::detail::discrete_cells(seed);
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, cells.size()), std::int64_t(0),
       [&](const tbb::blocked_range<std::size_t>& r, std::int64_t e) {
@@ -349,7 +349,7 @@ DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
 
 DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options) {
   const SubcellGrid sub(seed.grid.dimension, seed.subdivisions);
-  const std::vector<CellIndex> cells = detail::discrete_cells(seed);
+  const std::vector<CellIndex> cells = topology::detail::discrete_cells(seed);
   DiscreteBoundaryResult result;
   std::int64_t energy = potts_energy(seed);
   result.energy.push_back(energy);
@@ -396,4 +396,4 @@ DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options
   return result;
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

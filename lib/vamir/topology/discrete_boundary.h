@@ -9,7 +9,7 @@
 
 #include "vamir/topology/seed.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 struct MaterialCount {
   MaterialId material = 0;
@@ -67,4 +67,4 @@ DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
 /// which at least one subcell lies in a discrete cell (pairs with the outside are not counted).
 std::int64_t potts_energy(const Seed& seed);
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -5,7 +5,7 @@
 
 #include "vamir/limits.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
 /// The labels of the cell's vertices in case-table order (vertex v at (v & 1, v >> 1 & 1, v >> 2)).
@@ -55,4 +55,4 @@ MarchingCell march_cell(const Problem& problem, const VertexLabels& labels, cons
   return result;
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -8,7 +8,7 @@
 #include "vamir/problem.h"
 #include "vamir/topology/vertex_labels.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 enum class MarchingVerdict : std::uint8_t {
   set,                ///< the case table sets the cell
@@ -29,4 +29,4 @@ struct MarchingCell {
 MarchingCell march_cell(const Problem& problem, const VertexLabels& labels, const CaseTable& table,
                         CellIndex cell);
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -10,7 +10,7 @@
 #include "vamir/topology/marching.h"
 #include "vamir/topology/vertex_labels.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
 constexpr int max_subdivisions = 64;
@@ -114,4 +114,4 @@ Seed seed(const Problem& problem, const SeedOptions& options) {
   return result;
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -6,7 +6,7 @@
 
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 /// Which stage of the topology pipeline set a cell.
 enum class SeedStage : std::uint8_t {
@@ -67,4 +67,4 @@ struct Seed {
 /// \throw UsageError when subdivisions < 1 or > 64, or max_sweeps < 0.
 Seed seed(const Problem& problem, const SeedOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -13,7 +13,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
 constexpr int max_subdivisions = 64;
@@ -360,4 +360,4 @@ Reconstruction seed_mesh(const Seed& seed) {
   return r;
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

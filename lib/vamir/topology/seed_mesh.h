@@ -5,7 +5,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/topology/seed.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 /// The seed mesh of `seed`, in world units: one face for every face of the subcell lattice that
 /// separates two different labels, the domain boundary included (outside_material beyond it).
@@ -33,4 +33,4 @@ namespace vamir {
 /// label.
 Reconstruction seed_mesh(const Seed& seed);
 
-}  // namespace vamir
+}  // namespace vamir::topology

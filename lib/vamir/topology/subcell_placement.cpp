@@ -9,10 +9,10 @@
 #include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/detail/subcell_grid.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
-using detail::SubcellGrid;
+using topology::detail::SubcellGrid;
 
 constexpr int ridge_radius = 3;  ///< subcells, along each axis
 
@@ -104,7 +104,7 @@ void connect_faces(const Seed& seed, const SubcellGrid& sub, Fields& f, std::siz
   cf.source.assign(std::size_t(k) * sub.directions, {});
   cf.fixed.assign(std::size_t(k) * sub.directions * face, 0.0f);
   for (int dir = 0; dir < sub.directions; ++dir) {
-    const CellIndex nc = detail::neighbour_cell(seed.grid, f.cells[i], dir);
+    const CellIndex nc = topology::detail::neighbour_cell(seed.grid, f.cells[i], dir);
     cf.neighbours[dir] = nc;
     if (nc < 0) continue;
     for (int j = 0; j < k; ++j) {
@@ -237,7 +237,7 @@ std::vector<MaterialId> assign_by_score(const SubcellGrid& sub,
 void place_discrete_subcells(const Problem& problem, Seed& seed) {
   const SubcellGrid sub(seed.grid.dimension, seed.subdivisions);
   Fields f;
-  f.cells = detail::discrete_cells(seed);
+  f.cells = topology::detail::discrete_cells(seed);
   const std::size_t n = f.cells.size();
   f.position.assign(seed.stage.size(), -1);
   for (std::size_t i = 0; i < n; ++i) f.position[f.cells[i]] = std::int32_t(i);
@@ -261,4 +261,4 @@ void place_discrete_subcells(const Problem& problem, Seed& seed) {
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

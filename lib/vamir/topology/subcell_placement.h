@@ -4,7 +4,7 @@
 #include "vamir/problem.h"
 #include "vamir/topology/seed.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 /// Labels the subcells of every discrete cell of `seed` with its subcell_counts (see
 /// discrete_boundary.h), placed by a smooth field per material:
@@ -25,4 +25,4 @@ namespace vamir {
 /// are final.
 void place_discrete_subcells(const Problem& problem, Seed& seed);
 
-}  // namespace vamir
+}  // namespace vamir::topology

@@ -8,7 +8,7 @@
 
 #include "vamir/limits.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 namespace {
 
 /// The cells (that exist) whose closures hold a vertex, edge or face: those with coordinates in
@@ -271,4 +271,4 @@ VertexLabels vertex_labels(const Problem& problem) {
   return labels;
 }
 
-}  // namespace vamir
+}  // namespace vamir::topology

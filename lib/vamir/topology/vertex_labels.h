@@ -7,7 +7,7 @@
 
 #include "vamir/problem.h"
 
-namespace vamir {
+namespace vamir::inline topology {
 
 /// The rule that labeled a vertex.
 enum class LabelRule : std::uint8_t {
@@ -62,4 +62,4 @@ Crossing face_crossing(const Problem& problem, const CellCoord& v, int axis);
 /// \pre `problem` is valid (see validate.h).
 VertexLabels vertex_labels(const Problem& problem);
 
-}  // namespace vamir
+}  // namespace vamir::topology

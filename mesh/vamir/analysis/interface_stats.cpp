@@ -11,7 +11,7 @@
 #include "vamir/error.h"
 #include "vamir/analysis/region_surfaces.h"
 
-namespace vamir {
+namespace vamir::analysis {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
@@ -424,4 +424,4 @@ InterfaceStats interface_stats(const Reconstruction& reconstruction,
   return stats;
 }
 
-}  // namespace vamir
+}  // namespace vamir::analysis

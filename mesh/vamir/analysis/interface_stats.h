@@ -26,7 +26,7 @@
 
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::analysis {
 
 /// The quantile levels every Distribution reports.
 inline constexpr std::array<double, 5> distribution_levels = {0.05, 0.25, 0.5, 0.75, 0.95};
@@ -101,4 +101,4 @@ InterfaceStats interface_stats(const Reconstruction& reconstruction,
 Distribution distribution(std::vector<double> values, const std::vector<double>& weights = {},
                           int bins = 20);
 
-}  // namespace vamir
+}  // namespace vamir::analysis

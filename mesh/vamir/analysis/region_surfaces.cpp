@@ -17,7 +17,7 @@
 #include "vamir/error.h"
 #include "vamir/meshio/reconstruction_io.h"
 
-namespace vamir {
+namespace vamir::analysis {
 namespace {
 
 // OpenMesh's writers store coordinates in single precision (STL holds nothing else); 9 digits
@@ -437,4 +437,4 @@ void write_region_surface(const SurfaceMesh& surface, const std::string& path,
   });
 }
 
-}  // namespace vamir
+}  // namespace vamir::analysis

@@ -12,7 +12,7 @@
 
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::analysis {
 
 /// Double-precision points, so that volumes and positions survive the round trip exactly.
 struct SurfaceTraits : OpenMesh::DefaultTraits {
@@ -69,4 +69,4 @@ struct SurfaceWriteOptions {
 void write_region_surface(const SurfaceMesh& surface, const std::string& path,
                           const SurfaceWriteOptions& options = {});
 
-}  // namespace vamir
+}  // namespace vamir::analysis

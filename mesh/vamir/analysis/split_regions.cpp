@@ -6,7 +6,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir {
+namespace vamir::analysis {
 namespace {
 
 std::string extension(RegionFormat format) {
@@ -80,4 +80,4 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
   return files;
 }
 
-}  // namespace vamir
+}  // namespace vamir::analysis

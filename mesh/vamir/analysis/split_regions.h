@@ -8,7 +8,7 @@
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/reconstruction.h"
 
-namespace vamir {
+namespace vamir::analysis {
 
 enum class RegionFormat { ply, obj, stl };
 
@@ -38,4 +38,4 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
 /// "ply", "obj" or "stl". \throw UsageError naming the known names for another.
 RegionFormat region_format_from_name(const std::string& name);
 
-}  // namespace vamir
+}  // namespace vamir::analysis

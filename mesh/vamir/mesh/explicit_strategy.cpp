@@ -33,7 +33,7 @@ ActiveInterfaceOptions explicit_options(const EvolutionParameters& parameters) {
 }
 
 ExplicitStrategy::ExplicitStrategy(const EvolutionParameters& parameters)
-    : options_(explicit_options(parameters)), subdivisions_(parameters.subdivisions) {}
+    : options_(explicit_options(parameters)) {}
 
 StrategyResult ExplicitStrategy::evolve(const Problem& problem, const Seed& seed,
                                         const Observer& observer) const {
@@ -53,8 +53,7 @@ StrategyResult ExplicitStrategy::evolve(const Problem& problem, const Seed& seed
 
 ParameterList ExplicitStrategy::parameters() const {
   const ActiveInterfaceOptions& o = options_;
-  return {{"D", subdivisions_},
-          {"alpha", o.alpha},
+  return {{"alpha", o.alpha},
           {"beta", o.beta},
           {"tau", o.tau},
           {"tolerance", o.tolerance},

@@ -24,7 +24,6 @@ class ExplicitStrategy : public Strategy {
 
  private:
   ActiveInterfaceOptions options_;
-  int subdivisions_;
 };
 
 /// Adds "explicit" to `registry`.

@@ -17,7 +17,7 @@
 #include "vamir/grid.h"
 #include "vamir/vec.h"
 
-namespace vamir::detail {
+namespace vamir::inline geometry::detail {
 
 /// Where a piece lies with respect to a plane.
 enum class Side { below, above, both };
@@ -181,4 +181,4 @@ void slice(const Grid& grid, int axis, const Piece& piece, Visit&& visit) {
   visit(*rest, last);
 }
 
-}  // namespace vamir::detail
+}  // namespace vamir::geometry::detail

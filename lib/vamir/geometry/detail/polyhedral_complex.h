@@ -12,7 +12,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/vec.h"
 
-namespace vamir::detail {
+namespace vamir::inline geometry::detail {
 
 enum class FacetKind : std::uint8_t {
   inner,   ///< between two pieces of the complex
@@ -131,4 +131,4 @@ void add_box_face(const Box& box, int direction, MaterialId back, MaterialId fro
 /// vertices), so no triangle of zero area is emitted. Deterministic.
 Reconstruction assemble_reconstruction(int dimension, std::span<const PolygonSoup> soups);
 
-}  // namespace vamir::detail
+}  // namespace vamir::geometry::detail

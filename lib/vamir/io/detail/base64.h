@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string_view>
 
-namespace vamir {
+namespace vamir::inline io::detail {
 
 /// Encodes bytes as base64 onto a stream as they are written; finish() writes the last, padded
 /// group. Bytes written after finish() start a new padded stream.
@@ -44,4 +44,4 @@ class Base64Reader {
   int decoded_next_ = 0;
 };
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

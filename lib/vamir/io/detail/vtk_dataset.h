@@ -11,7 +11,7 @@
 
 #include "vamir/grid.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 
 /// A cell array as read: values[cell * components + k].
 struct VtkCellArray {
@@ -80,4 +80,4 @@ std::optional<double> to_double(std::string_view text);
 /// Shortest text that reads back as the same double.
 std::string format_double(double value);
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -6,7 +6,7 @@
 
 #include "vamir/io/detail/vtk_dataset.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 
 /// True when `bytes` starts with the legacy header line.
 bool is_vtk_legacy(std::string_view bytes);
@@ -23,4 +23,4 @@ enum class LegacyEncoding { ascii, binary };
 /// one CELL_DATA FIELD block of double arrays (component names as METADATA COMPONENT_NAMES).
 void write_vtk_legacy(const VtkCellDataOut& data, LegacyEncoding encoding, std::ostream& out);
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -6,7 +6,7 @@
 
 #include "vamir/io/detail/vtk_dataset.h"
 
-namespace vamir {
+namespace vamir::inline io::detail {
 
 /// True when `bytes` starts (after a byte-order mark and blanks) with `<?xml` or `<VTKFile`.
 bool is_vtk_xml(std::string_view bytes);
@@ -26,4 +26,4 @@ enum class XmlEncoding { ascii, base64, raw_appended };
 void write_vtk_xml(const VtkCellDataOut& data, XmlDataset dataset, XmlEncoding encoding,
                    std::ostream& out);
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace vamir {
+namespace vamir::inline io::detail {
 
 struct XmlElement {
   std::string name;
@@ -28,4 +28,4 @@ struct XmlElement {
 XmlElement parse_xml(std::string_view input, const std::string& source,
                      std::string_view stop_at = "AppendedData");
 
-}  // namespace vamir
+}  // namespace vamir::io::detail

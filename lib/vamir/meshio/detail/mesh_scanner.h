@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 
 class Scanner {
  public:
@@ -102,4 +102,4 @@ std::string decode_name(std::string_view encoded);
 /// Shortest decimal text that reads back to exactly `value` (std::to_chars).
 std::string format_real(double value);
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

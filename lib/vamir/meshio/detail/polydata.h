@@ -14,7 +14,7 @@
 #include "vamir/meshio/reconstruction_io.h"
 #include "vamir/vec.h"
 
-namespace vamir::polydata {
+namespace vamir::inline meshio::detail {
 
 /// How an array is stored when written (values are held as doubles either way).
 enum class ValueType { int32, float64 };
@@ -78,4 +78,4 @@ void write_obj(const PolyData& data, std::ostream& out);
 PolyData read_off(std::string_view bytes, const std::string& source);
 PolyData read_stl(std::string_view bytes, const std::string& source);
 
-}  // namespace vamir::polydata
+}  // namespace vamir::meshio::detail

@@ -7,7 +7,7 @@
 
 #include "vamir/topology/seed.h"
 
-namespace vamir::detail {
+namespace vamir::inline topology::detail {
 
 struct SubcellGrid {
   int dimension = 3;
@@ -70,4 +70,4 @@ inline std::vector<CellIndex> discrete_cells(const Seed& seed) {
   return cells;
 }
 
-}  // namespace vamir::detail
+}  // namespace vamir::topology::detail

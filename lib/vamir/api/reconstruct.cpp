@@ -1,0 +1,73 @@
+#include "vamir/api/reconstruct.h"
+
+#include <chrono>
+#include <memory>
+
+#include "vamir/api/registry.h"
+#include "vamir/topology/seed_mesh.h"
+
+namespace vamir::inline api {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return seconds;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+std::unique_ptr<Strategy> make_strategy(const ReconstructOptions& options) {
+  if (options.registry) return options.registry->create(options.strategy, options.evolution);
+  return default_registry().create(options.strategy, options.evolution);
+}
+
+ParameterList echoed_parameters(int subdivisions, const Strategy& strategy) {
+  ParameterList parameters{{"D", subdivisions}};
+  for (const auto& parameter : strategy.parameters()) parameters.push_back(parameter);
+  return parameters;
+}
+
+}  // namespace
+
+ParameterList check_options(const ReconstructOptions& options) {
+  return echoed_parameters(options.seed.subdivisions, *make_strategy(options));
+}
+
+ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& options) {
+  const std::unique_ptr<Strategy> strategy = make_strategy(options);
+  throw_if_cancelled(options.cancel);
+  ReconstructResult result;
+  result.strategy = strategy->name();
+  Stopwatch clock;
+
+  const Seed labels = seed(problem, options.seed);
+  result.subdivisions = labels.subdivisions;
+  result.seed_statistics = labels.statistics;
+  result.parameters = echoed_parameters(labels.subdivisions, *strategy);
+  result.seconds.seed = clock.lap();
+  throw_if_cancelled(options.cancel);
+
+  StrategyResult evolved =
+      strategy->evolve(problem, labels, cancellable(options.progress, options.cancel));
+  result.seconds.evolve = clock.lap();
+  result.seconds.strategy = std::move(evolved.stage_seconds);
+  result.iterations = evolved.iterations;
+  result.trace = std::move(evolved.trace);
+  result.reconstruction = std::move(evolved.reconstruction);
+  result.reconstruction.materials = problem.materials;
+  throw_if_cancelled(options.cancel);
+
+  result.score = score(problem, result.reconstruction);
+  result.mean_normal_angle = mean_normal_angle(result.reconstruction);
+  result.seed_mean_normal_angle = mean_normal_angle(seed_mesh(labels));
+  result.seconds.score = clock.lap();
+  return result;
+}
+
+}  // namespace vamir::api

@@ -1,0 +1,67 @@
+#pragma once
+// The whole pipeline behind one call (docs/ARCHITECTURE.md, "Data flow"): the Seed of a problem,
+// a strategy's evolution from it, and the metric's score of the mesh that comes out.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "vamir/metric/score.h"
+#include "vamir/problem.h"
+#include "vamir/reconstruction.h"
+#include "vamir/strategy/cancellation.h"
+#include "vamir/strategy/strategy.h"
+#include "vamir/topology/seed.h"
+
+namespace vamir::inline api {
+
+struct ReconstructOptions {
+  std::string strategy = "explicit";  ///< a name of the registry
+  /// The Seed: D (subdivisions, the one place it is set), the Potts model's random seed.
+  SeedOptions seed;
+  /// The strategy's parameters; unset fields take the strategy's own defaults.
+  EvolutionParameters evolution;
+  /// The strategies to choose from; null: default_registry().
+  const StrategyRegistry* registry = nullptr;
+  /// Called after every sweep (iteration) with the strategy's own error estimate; may be empty.
+  Observer progress;
+  /// When given and set (from any thread, or a signal handler), the run stops between stages or
+  /// at the end of the current sweep by throwing Cancelled.
+  const CancelFlag* cancel = nullptr;
+};
+
+/// Wall times, seconds.
+struct StageSeconds {
+  double seed = 0;    ///< the topology pipeline
+  double evolve = 0;  ///< Strategy::evolve
+  double score = 0;   ///< the metric and the mean normal angles
+  std::vector<std::pair<std::string, double>> strategy;  ///< the strategy's own stages
+};
+
+struct ReconstructResult {
+  std::string strategy;
+  Reconstruction reconstruction;  ///< its materials named as the problem's
+  /// score(problem, reconstruction): every figure a report prints comes from here.
+  Score score;
+  double mean_normal_angle = 0;       ///< of the output, radians (metric/score.h)
+  double seed_mean_normal_angle = 0;  ///< of the blocky seed mesh, radians
+  int subdivisions = 0;               ///< D of the Seed
+  SeedStatistics seed_statistics;
+  int iterations = 0;                 ///< sweeps (steps) the strategy ran
+  std::vector<TracePoint> trace;      ///< the strategy's own estimates, for curves only
+  ParameterList parameters;           ///< D, then the strategy's effective parameters
+  StageSeconds seconds;
+};
+
+/// Fails fast on options that reconstruct would refuse: an unknown strategy name (the message
+/// lists the known ones) or parameter values the strategy rejects. Returns the parameters the
+/// run will echo (ReconstructResult::parameters), for progress displays.
+/// \throw UsageError
+ParameterList check_options(const ReconstructOptions& options);
+
+/// Seeds `problem`, evolves the Seed with the named strategy and scores the result.
+/// Deterministic for given options whatever the thread count.
+/// \throw UsageError as check_options; Cancelled when options.cancel is set; whatever the
+/// strategy throws.
+ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& options = {});
+
+}  // namespace vamir::api

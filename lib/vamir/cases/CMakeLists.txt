@@ -1,0 +1,15 @@
+# The paper's analytic cases, with exact fractions.
+add_library(vamir_cases STATIC
+  cases.cpp
+  common.cpp
+  heightfield.cpp
+  junction.cpp
+  letter.cpp
+  measure.cpp
+  polytope.cpp
+  spheres.cpp
+  swirler.cpp
+  voronoi.cpp
+)
+target_link_libraries(vamir_cases PUBLIC vamir_model PRIVATE vamir_geometry Freetype::Freetype)
+vamir_library(vamir_cases)

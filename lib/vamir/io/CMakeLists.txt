@@ -1,0 +1,12 @@
+# Fraction files: VTK legacy and XML, NumPy.
+add_library(vamir_io STATIC
+  base64.cpp
+  fraction_io.cpp
+  npy_io.cpp
+  vtk_dataset.cpp
+  vtk_legacy.cpp
+  vtk_xml.cpp
+  xml.cpp
+)
+target_link_libraries(vamir_io PUBLIC vamir_model PRIVATE ZLIB::ZLIB)
+vamir_library(vamir_io)
