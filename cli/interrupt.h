@@ -2,7 +2,7 @@
 // Ctrl-C and SIGTERM as the facade's cancellation flag: the first signal sets the flag, so the
 // run stops at its next check (between sweeps) and exits 130 with no output written; a second
 // one ends the process at once.
-#include "vamir/strategy/cancellation.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::cli {
 

@@ -17,6 +17,7 @@
 #include "vamir/error.h"
 #include "vamir/levelset/detail/fields.h"
 #include "vamir/levelset/detail/partition_geometry.h"
+#include "vamir/strategy/annealing.h"
 
 namespace vamir::levelset {
 namespace {
@@ -347,31 +348,24 @@ void LevelSetEvolution::save(const std::string& path) const {
 }
 
 LevelSetRun run_evolution(LevelSetEvolution& evolution, const LevelSetOptions& options,
-                          const Observer& observer) {
+                          const RunControl& control) {
   LevelSetRun run;
-  double alpha = options.alpha, beta = options.beta;
-  double best = evolution.error();
-  int stalled = 0, anneals = 0;
-  while (evolution.steps() < options.max_steps && best > options.tolerance) {
-    evolution.step(alpha, beta);
+  AnnealingSchedule schedule({.stall_sweeps = options.stall_steps,
+                              .stall_improvement = options.stall_improvement,
+                              .alpha_factor = options.anneal_factor,
+                              .beta_factor = options.anneal_factor,
+                              .max_anneals = options.max_anneals},
+                             options.alpha, options.beta, evolution.error());
+  while (evolution.steps() < options.max_steps && schedule.best() > options.tolerance) {
+    evolution.step(schedule.alpha(), schedule.beta());
     const double e = evolution.error();
     run.trace.push_back({evolution.steps(), e});
-    if (observer) observer(run.trace.back());
-    if (e <= options.tolerance) break;
-    if (e < best * (1 - options.stall_improvement)) {
-      best = e;
-      stalled = 0;
-    } else if (++stalled >= options.stall_steps) {
-      if (anneals++ == options.max_anneals) break;
-      alpha *= options.anneal_factor;
-      beta *= options.anneal_factor;
-      best = std::min(best, e);
-      stalled = 0;
-    }
+    control.report(run.trace.back());
+    if (e <= options.tolerance || !schedule.next(e)) break;
   }
   run.steps = evolution.steps();
-  run.final_alpha = alpha;
-  run.final_beta = beta;
+  run.final_alpha = schedule.alpha();
+  run.final_beta = schedule.beta();
   return run;
 }
 

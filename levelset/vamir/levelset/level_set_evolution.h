@@ -91,9 +91,9 @@ struct LevelSetRun {
 };
 
 /// Steps `evolution` until its E reaches options.tolerance, the weights have been annealed
-/// options.max_anneals times, or options.max_steps steps have run (the explicit strategy's rule);
-/// `observer` gets each step's E.
+/// options.max_anneals times, or options.max_steps steps have run (strategy/annealing.h, the
+/// explicit strategy's schedule); `control` gets each step's E and may cancel the run.
 LevelSetRun run_evolution(LevelSetEvolution& evolution, const LevelSetOptions& options,
-                          const Observer& observer = {});
+                          const RunControl& control = {});
 
 }  // namespace vamir::levelset

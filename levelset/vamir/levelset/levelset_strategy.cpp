@@ -16,13 +16,13 @@ LevelSetStrategy::LevelSetStrategy(const EvolutionParameters& parameters,
     : options_(levelset_options(parameters, defaults)) {}
 
 StrategyResult LevelSetStrategy::evolve(const Problem& problem, const Seed& seed,
-                                        const Observer& observer) const {
+                                        const RunControl& control) const {
   StrategyResult result;
   auto start = std::chrono::steady_clock::now();
   LevelSetEvolution evolution(problem, seed, options_);
   result.stage_seconds.emplace_back("level_sets", seconds_since(start));
   start = std::chrono::steady_clock::now();
-  const LevelSetRun run = run_evolution(evolution, options_, observer);
+  const LevelSetRun run = run_evolution(evolution, options_, control);
   result.stage_seconds.emplace_back("evolve", seconds_since(start));
   start = std::chrono::steady_clock::now();
   result.reconstruction = evolution.mesh();

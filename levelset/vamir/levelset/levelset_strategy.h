@@ -21,7 +21,7 @@ class LevelSetStrategy : public Strategy {
   /// \throw UsageError when the seed does not match the problem; InputError when the level sets
   /// cannot be written.
   StrategyResult evolve(const Problem& problem, const Seed& seed,
-                        const Observer& observer = {}) const override;
+                        const RunControl& control = {}) const override;
   /// D, alpha, beta, tolerance, max_sweeps, random_seed (echoed, unused), R, half_width,
   /// max_step, normalize_iterations and the annealing fields.
   ParameterList parameters() const override;

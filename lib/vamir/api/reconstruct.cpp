@@ -54,7 +54,7 @@ ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& 
   throw_if_cancelled(options.cancel);
 
   StrategyResult evolved =
-      strategy->evolve(problem, labels, cancellable(options.progress, options.cancel));
+      strategy->evolve(problem, labels, RunControl(options.progress, options.cancel));
   result.seconds.evolve = clock.lap();
   result.seconds.strategy = std::move(evolved.stage_seconds);
   result.iterations = evolved.iterations;

@@ -8,7 +8,7 @@
 #include "vamir/metric/score.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
-#include "vamir/strategy/cancellation.h"
+#include "vamir/strategy/strategy.h"
 #include "vamir/strategy/strategy.h"
 #include "vamir/topology/seed.h"
 

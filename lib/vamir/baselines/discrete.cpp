@@ -74,7 +74,7 @@ DiscreteStrategy::DiscreteStrategy(const EvolutionParameters& parameters) {
 }
 
 StrategyResult DiscreteStrategy::evolve(const Problem& problem, const Seed& seed,
-                                        const Observer&) const {
+                                        const RunControl&) const {
   DiscreteOptions options = options_;
   options.subdivisions = seed.subdivisions;
   StrategyResult result;

@@ -43,7 +43,7 @@ class DiscreteStrategy : public Strategy {
   std::string name() const override { return "discrete"; }
   /// stage_seconds holds "discrete_seed" and "seed_mesh"; iterations is the Potts sweep count.
   StrategyResult evolve(const Problem& problem, const Seed& seed,
-                        const Observer& observer = {}) const override;
+                        const RunControl& control = {}) const override;
   ParameterList parameters() const override;
 
  private:

@@ -306,7 +306,7 @@ std::pair<double, Fractions> adjust(const Problem& problem, const Fractions& adj
 }  // namespace
 
 IsosurfaceResult isosurface(const Problem& problem, const IsosurfaceOptions& options,
-                            const Observer& observer) {
+                            const RunControl& control) {
   if (options.iterations < 0) throw UsageError("The isosurface iterations must be 0 or more.");
   if (!(options.damping > 0) || !std::isfinite(options.damping))
     throw UsageError("The isosurface iteration damping must be positive and finite.");
@@ -317,7 +317,7 @@ IsosurfaceResult isosurface(const Problem& problem, const IsosurfaceOptions& opt
     auto [error, next] = adjust(problem, adjusted, chunks, options.damping);
     adjusted = std::move(next);
     result.trace.push_back({iteration + 1, error});
-    if (observer) observer(result.trace.back());
+    control.report(result.trace.back());
   }
   std::vector<Chunk> chunks = reconstruct_cells(problem.grid, adjusted, Output::mesh);
   std::vector<PolygonSoup> soups;
@@ -332,8 +332,8 @@ IsosurfaceStrategy::IsosurfaceStrategy(std::string name, const IsosurfaceOptions
     : name_(std::move(name)), options_(options) {}
 
 StrategyResult IsosurfaceStrategy::evolve(const Problem& problem, const Seed&,
-                                          const Observer& observer) const {
-  IsosurfaceResult r = isosurface(problem, options_, observer);
+                                          const RunControl& control) const {
+  IsosurfaceResult r = isosurface(problem, options_, control);
   StrategyResult result;
   result.reconstruction = std::move(r.reconstruction);
   result.iterations = options_.iterations;

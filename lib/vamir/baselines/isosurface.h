@@ -45,10 +45,10 @@ struct IsosurfaceResult {
 ///   rounding level). Where the envelope ties exactly along a whole simplex face that two
 ///   simplices resolve differently, the face is emitted from the side whose piece differs, so
 ///   regions stay closed (possibly with a sheet of zero volume).
-/// Deterministic for any thread count. `observer` receives the trace as it grows.
+/// Deterministic for any thread count. `control` receives the trace as it grows and may cancel it.
 /// \throw UsageError when iterations < 0 or damping is not finite and positive.
 IsosurfaceResult isosurface(const Problem& problem, const IsosurfaceOptions& options = {},
-                            const Observer& observer = {});
+                            const RunControl& control = {});
 
 /// The isosurface behind the Strategy interface: "isosurface" (no iterations) or
 /// "isosurface-iterated" (5 iterations, damping 0.4: VisIt's defaults for its iteration).
@@ -58,7 +58,7 @@ class IsosurfaceStrategy : public Strategy {
   IsosurfaceStrategy(std::string name, const IsosurfaceOptions& options);
   std::string name() const override { return name_; }
   StrategyResult evolve(const Problem& problem, const Seed& seed,
-                        const Observer& observer = {}) const override;
+                        const RunControl& control = {}) const override;
   ParameterList parameters() const override;
 
  private:

@@ -242,7 +242,7 @@ Reconstruction plic(const Problem& problem, const PlicOptions& options) {
   return r;
 }
 
-StrategyResult PlicStrategy::evolve(const Problem& problem, const Seed&, const Observer&) const {
+StrategyResult PlicStrategy::evolve(const Problem& problem, const Seed&, const RunControl&) const {
   StrategyResult result;
   result.reconstruction = plic(problem, options_);
   return result;

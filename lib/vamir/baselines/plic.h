@@ -47,7 +47,7 @@ class PlicStrategy : public Strategy {
  public:
   std::string name() const override { return "plic"; }
   StrategyResult evolve(const Problem& problem, const Seed& seed,
-                        const Observer& observer = {}) const override;
+                        const RunControl& control = {}) const override;
   ParameterList parameters() const override;
 
  private:

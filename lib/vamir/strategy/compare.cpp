@@ -45,7 +45,7 @@ Comparison compare_strategies(const Problem& problem, const StrategyRegistry& re
     row.parameters = {{"D", labels.subdivisions}};
     for (const auto& parameter : strategy->parameters()) row.parameters.push_back(parameter);
     start = std::chrono::steady_clock::now();
-    StrategyResult result = strategy->evolve(problem, labels, cancellable({}, options.cancel));
+    StrategyResult result = strategy->evolve(problem, labels, RunControl({}, options.cancel));
     row.seconds = seconds_since(start);
     row.iterations = result.iterations;
     Reconstruction& mesh = result.reconstruction;

@@ -11,7 +11,7 @@
 #include "vamir/reconstruction.h"
 #include "vamir/metric/score.h"
 #include "vamir/topology/seed.h"
-#include "vamir/strategy/cancellation.h"
+#include "vamir/strategy/strategy.h"
 #include "vamir/strategy/strategy.h"
 
 namespace vamir::inline strategy {

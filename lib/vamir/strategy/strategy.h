@@ -2,6 +2,8 @@
 // The strategy interface and its registry (DESIGN: "The strategy interface"): every evolution
 // strategy takes the same Problem and Seed and returns the same Reconstruction, so the CLI and the
 // comparison code never switch on types.
+#include <atomic>
+#include <concepts>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -10,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "vamir/error.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 #include "vamir/topology/seed.h"
@@ -27,6 +30,38 @@ struct TracePoint {
 /// Receives one TracePoint per iteration (sweep) while a strategy runs: progress bars, curves.
 /// May be empty. Called from the thread that called evolve.
 using Observer = std::function<void(const TracePoint&)>;
+
+/// A flag that another thread or a signal handler sets to stop a run (lock-free, so a signal
+/// handler may set it).
+using CancelFlag = std::atomic<bool>;
+
+/// \throw Cancelled when `flag` is given and set.
+inline void throw_if_cancelled(const CancelFlag* flag) {
+  if (flag && flag->load(std::memory_order_relaxed)) throw Cancelled();
+}
+
+/// What a running strategy reports to and is stopped by, in the manner of OpenVDB's
+/// interrupters: an observer of every sweep and a cancellation flag, which the strategy checks
+/// after every sweep and inside its long stages (seed-mesh coarsening, subdivision, extraction),
+/// so that a set flag stops it within a fraction of a second by throwing Cancelled.
+struct RunControl {
+  Observer observer;                   ///< may be empty
+  const CancelFlag* cancel = nullptr;  ///< may be null
+
+  RunControl() = default;
+  RunControl(Observer o, const CancelFlag* flag = nullptr) : observer(std::move(o)), cancel(flag) {}
+  template <class F>
+    requires std::invocable<F&, const TracePoint&> && (!std::same_as<std::decay_t<F>, Observer>)
+  RunControl(F&& f) : observer(std::forward<F>(f)) {}
+
+  /// \throw Cancelled when the flag is set.
+  void check() const { throw_if_cancelled(cancel); }
+  /// The observer, then the check.
+  void report(const TracePoint& point) const {
+    if (observer) observer(point);
+    check();
+  }
+};
 
 /// A named list of parameter values, echoed into reports.
 using ParameterList = std::vector<std::pair<std::string, double>>;
@@ -64,9 +99,10 @@ class Strategy {
   virtual ~Strategy() = default;
   virtual std::string name() const = 0;
   /// \pre seed was computed from problem (same grid). Deterministic for given parameters and
-  /// random seed, whatever the thread count. \throw UsageError on parameters the strategy rejects.
+  /// random seed, whatever the thread count. \throw UsageError on parameters the strategy rejects;
+  /// Cancelled when control.cancel is set.
   virtual StrategyResult evolve(const Problem& problem, const Seed& seed,
-                                const Observer& observer = {}) const = 0;
+                                const RunControl& control = {}) const = 0;
   /// The effective parameter values (defaults filled in), for reports.
   virtual ParameterList parameters() const = 0;
 };

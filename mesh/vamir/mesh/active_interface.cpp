@@ -21,6 +21,7 @@
 #include "vamir/mesh/intersection.h"
 #include "vamir/mesh/spatial_hash.h"
 #include "vamir/mesh/subdivision.h"
+#include "vamir/strategy/annealing.h"
 
 namespace vamir::mesh {
 namespace {
@@ -942,11 +943,12 @@ double mean_mixed_aspect(const Problem& problem) {
 }
 
 // Coarsening passes until one merges fewer than 1% of the vertices.
-void coarsen_fully(ActiveInterface& interface) {
+void coarsen_fully(ActiveInterface& interface, const RunControl& control) {
   constexpr int max_passes = 8;
   for (int pass = 0; pass < max_passes; ++pass) {
     const std::size_t before = interface.mesh().points.size();
     if (interface.coarsen() * 100 < int(before)) break;
+    control.check();
   }
 }
 
@@ -954,48 +956,46 @@ void coarsen_fully(ActiveInterface& interface) {
 
 ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
                                               const ActiveInterfaceOptions& options,
-                                              const Observer& observer) {
+                                              const RunControl& control) {
   ActiveInterface interface(problem, std::move(seed_mesh), options);
+  control.check();
   ActiveInterfaceResult result;
-  double alpha = options.alpha, beta = options.beta;
-  double best = interface.error();
-  int stalled = 0, anneals = 0;
+  AnnealingSchedule schedule({.stall_sweeps = options.stall_sweeps,
+                              .stall_improvement = options.stall_improvement,
+                              .alpha_factor = options.alpha_anneal_factor,
+                              .beta_factor = options.anneal_factor,
+                              .max_anneals = options.max_anneals},
+                             options.alpha, options.beta, interface.error());
   const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
   const double tolerance = problem.grid.dimension == 3 ? options.tolerance : options.tolerance_2d;
   const double aspect = mean_mixed_aspect(problem);
   result.smoothing_sweeps = int(std::lround(
       std::min(double(max_smoothing_sweeps), options.smoothing_sweeps * aspect * aspect)));
-  while (interface.sweeps() < options.max_sweeps && best > tolerance) {
-    if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface);
+  while (interface.sweeps() < options.max_sweeps && schedule.best() > tolerance) {
+    if (coarsening && interface.sweeps() == options.coarsen_after) coarsen_fully(interface, control);
     const bool smoothing_only = interface.sweeps() < result.smoothing_sweeps;
-    const SweepStatistics s = interface.sweep(alpha, smoothing_only ? 0.0 : beta);
+    const SweepStatistics s =
+        interface.sweep(schedule.alpha(), smoothing_only ? 0.0 : schedule.beta());
     result.attempted += s.attempted;
     result.accepted += s.accepted;
     const double e = interface.error();
     result.trace.push_back({interface.sweeps(), e});
-    if (observer) observer(result.trace.back());
+    control.report(result.trace.back());
     if (smoothing_only) {
-      best = e;  // the stall rule judges the volume force, which starts after these sweeps
-    } else if (e <= tolerance) {
+      schedule.restart_from(e);  // the schedule judges the volume force, which starts after these
+    } else if (e <= tolerance || !schedule.next(e)) {
       break;
-    } else if (e < best * (1 - options.stall_improvement)) {
-      best = e;
-      stalled = 0;
-    } else if (++stalled >= options.stall_sweeps) {
-      if (anneals++ == options.max_anneals) break;
-      alpha *= options.alpha_anneal_factor;
-      beta *= options.anneal_factor;
-      best = std::min(best, e);
-      stalled = 0;
     }
     if (interface.sweeps() % options.subdivision_interval == 0) {
       if (coarsening && interface.sweeps() > options.coarsen_after) interface.coarsen();
+      control.check();
       interface.subdivide();
+      control.check();
     }
   }
   result.sweeps = interface.sweeps();
-  result.final_alpha = alpha;
-  result.final_beta = beta;
+  result.final_alpha = schedule.alpha();
+  result.final_beta = schedule.beta();
   result.mesh = interface.mesh();
   result.mesh.materials = problem.materials;
   return result;

@@ -179,10 +179,10 @@ struct ActiveInterfaceResult {
 };
 
 /// Evolves `seed_mesh` until the bookkeeping E reaches options.tolerance (2D: tolerance_2d), the
-/// weights have been annealed max_anneals times, or max_sweeps sweeps have run; `observer` gets
-/// each sweep's E.
+/// weights have been annealed max_anneals times (strategy/annealing.h), or max_sweeps sweeps have
+/// run; `control` gets each sweep's E and may cancel the run.
 ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
                                               const ActiveInterfaceOptions& options = {},
-                                              const Observer& observer = {});
+                                              const RunControl& control = {});
 
 }  // namespace vamir::mesh

@@ -36,14 +36,14 @@ ExplicitStrategy::ExplicitStrategy(const EvolutionParameters& parameters)
     : options_(explicit_options(parameters)) {}
 
 StrategyResult ExplicitStrategy::evolve(const Problem& problem, const Seed& seed,
-                                        const Observer& observer) const {
+                                        const RunControl& control) const {
   StrategyResult result;
   auto start = std::chrono::steady_clock::now();
   Reconstruction initial = seed_mesh(seed);
   result.stage_seconds.emplace_back("seed_mesh", seconds_since(start));
   start = std::chrono::steady_clock::now();
   ActiveInterfaceResult evolved =
-      evolve_active_interface(problem, std::move(initial), options_, observer);
+      evolve_active_interface(problem, std::move(initial), options_, control);
   result.stage_seconds.emplace_back("evolve", seconds_since(start));
   result.reconstruction = std::move(evolved.mesh);
   result.iterations = evolved.sweeps;

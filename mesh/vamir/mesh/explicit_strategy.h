@@ -19,7 +19,7 @@ class ExplicitStrategy : public Strategy {
   /// Builds the seed mesh (seed_mesh.h) and evolves it; stage_seconds holds "seed_mesh" and
   /// "evolve".
   StrategyResult evolve(const Problem& problem, const Seed& seed,
-                        const Observer& observer = {}) const override;
+                        const RunControl& control = {}) const override;
   ParameterList parameters() const override;
 
  private:
