@@ -71,4 +71,5 @@ add_test(NAME vtk_polydata_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_polydata_readback_test.py $<TARGET_FILE:reconstruction_io_tool>)
 set_tests_properties(vtk_polydata_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+add_subdirectory(openfoam)
 add_subdirectory(bench)

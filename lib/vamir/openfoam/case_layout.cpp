@@ -11,7 +11,7 @@
 
 namespace fs = std::filesystem;
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 /// The value of a time directory's name, when the whole name is a finite number.

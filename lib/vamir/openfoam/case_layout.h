@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 /// Which copy of the case to read.
 enum class CaseLayout {

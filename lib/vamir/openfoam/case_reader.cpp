@@ -8,7 +8,7 @@
 #include "vamir/openfoam/poly_mesh.h"
 #include "vamir/validate.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 /// The cell fields asked for, vector names expanded into their components, checked once each.

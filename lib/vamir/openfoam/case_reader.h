@@ -1,5 +1,5 @@
 #pragma once
-// OpenFOAM case directories as vamir problems (issue #14, item 1): the volume fractions that
+// OpenFOAM case directories as vamir problems: the volume fractions that
 // interFoam (alpha.<phase> of the first phase; the second is 1 - alpha) or multiphaseInterFoam
 // (alpha.<phase> of every phase) wrote at one time, on a mesh that is a rectilinear lattice
 // (lattice.h), reconstructed or decomposed (processor0/, processor1/, ...), ascii or binary,
@@ -17,7 +17,7 @@
 #include "vamir/openfoam/lattice.h"
 #include "vamir/problem.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 struct CaseReadOptions {
   /// A time directory's name (or value: "0.10" finds 0.1), or "latest".

@@ -7,7 +7,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 std::string number_text(double v) {

@@ -11,7 +11,7 @@
 
 #include "vamir/grid.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 struct CleanupOptions {
   /// How far a fraction may lie outside [0, 1], and a cell's sum from 1, before the field is

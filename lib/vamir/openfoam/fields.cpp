@@ -4,7 +4,7 @@
 #include "vamir/openfoam/foam_file.h"
 #include "vamir/openfoam/foam_lists.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 constexpr const char* component_suffixes[3] = {"_x", "_y", "_z"};

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 struct CellValues {
   std::string path;            ///< the file read (with .gz when compressed), for messages

@@ -11,7 +11,7 @@
 #include "vamir/error.h"
 #include "vamir/openfoam/foam_scanner.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 /// Largest file, after decompression, that is read into memory: about the ascii size of a

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <string>
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 enum class FoamFormat { ascii, binary };
 

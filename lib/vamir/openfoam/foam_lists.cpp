@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 bool binary(const Scanner& s) { return s.file().header.format == FoamFormat::binary; }

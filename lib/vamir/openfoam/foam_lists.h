@@ -17,7 +17,7 @@
 #include "vamir/openfoam/foam_scanner.h"
 #include "vamir/vec.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 /// The sizes a list may have. A uniform list `N{item}` takes a few bytes for any N, so its bound
 /// must come from data already read (the mesh's cell count for a field), or be 1 where a list of

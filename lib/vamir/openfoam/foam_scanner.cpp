@@ -6,7 +6,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }

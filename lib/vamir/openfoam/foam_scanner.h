@@ -10,7 +10,7 @@
 
 #include "vamir/openfoam/foam_file.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 class Scanner {
  public:

@@ -8,7 +8,7 @@
 
 #include "vamir/error.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }

@@ -17,7 +17,7 @@
 #include "vamir/grid.h"
 #include "vamir/openfoam/poly_mesh.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 struct LatticeOptions {
   /// Coordinates closer than this, as a fraction of the smallest cell's smallest extent, are one

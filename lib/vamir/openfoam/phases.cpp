@@ -7,7 +7,7 @@
 #include "vamir/openfoam/foam_file.h"
 #include "vamir/openfoam/foam_scanner.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 /// The `phases` entry of a properties file: a list of words, or of `name { ... }` dictionaries.

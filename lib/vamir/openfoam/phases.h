@@ -11,7 +11,7 @@
 
 #include "vamir/openfoam/cleanup.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 /// The phase names of the case, in the order of its `phases` entry, from
 /// constant/transportProperties or, when that has none, constant/phaseProperties.

@@ -6,7 +6,7 @@
 #include "vamir/limits.h"
 #include "vamir/openfoam/foam_file.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 namespace {
 
 std::vector<Vec3> read_points(const std::string& dir) {

@@ -9,7 +9,7 @@
 #include "vamir/openfoam/foam_lists.h"
 #include "vamir/vec.h"
 
-namespace vamir::openfoam {
+namespace vamir::inline openfoam {
 
 struct Patch {
   std::string name;
