@@ -34,6 +34,7 @@ add_subdirectory(mesh)
 add_subdirectory(levelset)
 add_subdirectory(lib/vamir/api)
 add_subdirectory(cli)
+include(cmake/VamirInstall.cmake)
 
 if(VAMIR_BUILD_TESTS)
   enable_testing()

@@ -55,6 +55,11 @@ set_tests_properties(cli_reconstruct_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME reproduction_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduction_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(reproduction_test PROPERTIES LABELS e2e TIMEOUT 600)
 
+# The installed package: examples/cpp built against it with find_package(vamir).
+add_test(NAME install_example_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install_example_test.py ${PROJECT_BINARY_DIR} $<TARGET_FILE:vamir>)
+set_tests_properties(install_example_test PROPERTIES LABELS e2e TIMEOUT 600)
+
 # Fraction files read back by VTK itself, and VTK's files read by vamir, in Debian's Python.
 add_executable(fraction_io_roundtrip_tool fraction_io_roundtrip_tool.cpp)
 target_link_libraries(fraction_io_roundtrip_tool PRIVATE vamir_io nlohmann_json::nlohmann_json)
