@@ -1,6 +1,6 @@
 #pragma once
 // Output files are written to a temporary name beside the target and renamed when complete, so a
-// failed run never leaves a half-written file (DESIGN: "Conventions").
+// failed run never leaves a half-written file (docs/ARCHITECTURE.md, "Conventions").
 #include <functional>
 #include <ostream>
 #include <string>

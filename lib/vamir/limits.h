@@ -4,8 +4,8 @@
 
 namespace vamir {
 
-/// A cell is mixed when more than one material fraction exceeds this (DESIGN: "a small
-/// threshold"); otherwise it is pure.
+/// A cell is mixed when more than one material fraction exceeds this (docs/ARCHITECTURE.md,
+/// "The problem"); otherwise it is pure.
 inline constexpr double mixed_threshold = 1e-6;
 
 /// Largest accepted number of cells (512^3 x 2: about 24 GiB machines hold this comfortably).

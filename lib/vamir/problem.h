@@ -1,5 +1,5 @@
 #pragma once
-// The problem: a grid, named materials, and every cell's fractions (DESIGN: "The problem").
+// The problem: a grid, named materials, and every cell's fractions (docs/ARCHITECTURE.md, "The problem").
 #include <string>
 #include <vector>
 

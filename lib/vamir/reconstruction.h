@@ -1,6 +1,7 @@
 #pragma once
-// The plain result every strategy and baseline returns and the metric scores (DESIGN: "The
-// metric"): a set of faces, each with the material on its front and on its back.
+// The plain result every strategy and baseline returns and the metric scores
+// (docs/ARCHITECTURE.md, "The Reconstruction contract"): a set of faces, each with the material
+// on its front and on its back.
 #include <array>
 #include <cstdint>
 #include <string>

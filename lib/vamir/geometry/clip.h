@@ -1,5 +1,6 @@
 #pragma once
-// Exact clipping of simplices against the cells of a rectilinear grid (DESIGN: "Exact geometry").
+// Exact clipping of simplices against the cells of a rectilinear grid (docs/ARCHITECTURE.md,
+// "Exact geometry").
 // One module serves the metric, the active interface's swept volumes and the baselines.
 #include <array>
 

@@ -1,7 +1,7 @@
 #pragma once
-// The strategy interface and its registry (DESIGN: "The strategy interface"): every evolution
-// strategy takes the same Problem and Seed and returns the same Reconstruction, so the CLI and the
-// comparison code never switch on types.
+// The strategy interface and its registry (docs/ARCHITECTURE.md, "The strategy interface"):
+// every evolution strategy takes the same Problem and Seed and returns the same Reconstruction,
+// so the CLI and the comparison code never switch on types.
 #include <atomic>
 #include <concepts>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 // The Seed: the topology pipeline's result, a material label for every subcell of every cell
-// (DESIGN: "Data flow"; paper sections 3 and 4). Both evolution strategies start from it.
+// (docs/ARCHITECTURE.md, "Data flow"; paper sections 3 and 4). Both evolution strategies start from it.
 #include <cstdint>
 #include <vector>
 

@@ -1,7 +1,8 @@
 #pragma once
-// Statistics of a multi-material interface mesh: what users compute from interfaces (DESIGN:
-// "Its users") — interface area and connectivity per material pair, enclosed volume per material,
-// discrete mean and Gaussian curvature of each interface, and the mesh's element quality.
+// Statistics of a multi-material interface mesh: what users compute from interfaces
+// (docs/ARCHITECTURE.md, "Its users") — interface area and connectivity per material pair,
+// enclosed volume per material, discrete mean and Gaussian curvature of each interface, and the
+// mesh's element quality.
 //
 // Curvature (3D), on each material pair's interface surface alone (the faces between materials a
 // and b; domain-boundary faces never belong to one), at every vertex where that surface is a
