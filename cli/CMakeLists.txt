@@ -1,6 +1,7 @@
 add_executable(vamir
   main.cpp
   compare_command.cpp
+  compare_table.cpp
   evolution_options.cpp
   generate_command.cpp
   info_command.cpp

@@ -3,10 +3,7 @@
 //  [--origin..]`
 // FILE is a reconstruction (drawn in 2D or 3D) or a fraction file (its fractions drawn).
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <limits>
 #include <memory>
 
 #include "commands.h"
@@ -14,6 +11,7 @@
 #include "vamir/error.h"
 #include "vamir/meshio/field_interpolation.h"
 #include "vamir/picture/fraction_picture.h"
+#include "vamir/picture/mesh_picture.h"
 #include "vamir/picture/picture.h"
 #include "vamir/picture/render3d.h"
 #include "vamir/meshio/reconstruction_io.h"
@@ -36,42 +34,6 @@ struct RenderArguments {
   int slice = -1;
 };
 
-/// Legacy .vtk files hold either fractions (a grid) or a reconstruction (POLYDATA): the DATASET
-/// line of the header says which.
-bool is_legacy_polydata(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int i = 0; i < 6 && std::getline(in, line); ++i)
-    if (line.rfind("DATASET", 0) == 0) return line.find("POLYDATA") != std::string::npos;
-  return false;
-}
-
-bool is_mesh_file(const std::string& path) {
-  const std::string ext = lower_extension(path);
-  if (ext == ".vtk") return is_legacy_polydata(path);
-  return ext == ".vtp" || ext == ".ply" || ext == ".obj";
-}
-
-/// A one-cell grid over the mesh's extent, to frame a 2D picture drawn without fractions.
-Problem frame_problem(const Reconstruction& r) {
-  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0};
-  Vec3 hi{-lo.x, -lo.y, 0};
-  for (const Vec3& p : r.points) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), 0};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), 0};
-  }
-  if (!(hi.x > lo.x) || !(hi.y > lo.y)) throw InputError("the mesh has no extent to draw");
-  Problem p;
-  p.grid = make_uniform_grid(2, {1, 1, 1}, lo, {hi.x - lo.x, hi.y - lo.y, 1});
-  MaterialId count = MaterialId(r.materials.size());
-  for (const Face& f : r.faces) count = std::max({count, f.front + 1, f.back + 1});
-  for (MaterialId m = 0; m < count; ++m)
-    p.materials.push_back(std::size_t(m) < r.materials.size() ? r.materials[m]
-                                                              : "material_" + std::to_string(m));
-  p.fractions = Fractions::from_cells({{{0, 1.0}}});
-  return p;
-}
-
 bool error_colour(const RenderArguments& args) { return args.color == "error"; }
 
 // The error colour map's range, so the picture can be read: red is the largest value drawn.
@@ -87,10 +49,7 @@ Image render_mesh_2d(const RenderArguments& args, const Reconstruction& r) {
   if (args.fractions.empty()) {
     if (error_colour(args))
       throw UsageError("--color error needs --fractions (the metric's cell errors)");
-    o.grid = GridLines::hidden;
-    o.pixels_per_cell = 800;
-    o.max_side = 800;
-    return render_2d(frame_problem(r), r, o);
+    return render_mesh_2d(r);
   }
   const Problem problem = read_problem(args.fractions, args.input_options);
   if (!error_colour(args)) return render_2d(problem, r, o);
@@ -126,7 +85,7 @@ void run_render(const RenderArguments& args) {
   if (lower_extension(args.output) != ".png")
     throw UsageError("-o " + args.output + ": render writes PNG pictures (.png)");
   Image image;
-  if (is_mesh_file(args.input)) {
+  if (is_reconstruction_file(args.input)) {
     const ReconstructionFile file = read_reconstruction_file(args.input);
     image = file.reconstruction.dimension == 2 ? render_mesh_2d(args, file.reconstruction)
                                                : render_mesh_3d(args, file);

@@ -1,6 +1,4 @@
 // `vamir seed FILE [--D 5] [--seed S] [--potts-sweeps N] -o MESH [--surfaces PREFIX] [--json]`
-#include <cctype>
-#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -8,6 +6,9 @@
 
 #include "commands.h"
 #include "input.h"
+#include "report.h"
+#include "vamir/analysis/split_regions.h"
+#include "vamir/stopwatch.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
 #include "vamir/analysis/region_surfaces.h"
@@ -28,40 +29,21 @@ struct SeedArguments {
   bool json = false;
 };
 
-class Stopwatch {
- public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return seconds;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
-
 struct Timings {
   double read = 0, seed = 0, mesh = 0, write = 0;
 };
 
-// One material's surface file: PREFIX + the material's name (characters other than letters,
-// digits, '-' and '_' replaced by '_') + the format's extension.
-std::string surface_path(const SeedArguments& args, const std::string& material) {
-  std::string name = material;
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return args.surfaces + name + "." + args.surface_format;
-}
-
-// Writes every material's closed surface; returns their components, by material id.
+// Writes every material's closed surface to PREFIX<material>.<format>; returns their components,
+// by material id.
 std::vector<analysis::RegionComponents> write_surfaces(const SeedArguments& args,
-                                             const Reconstruction& mesh) {
+                                                       const Reconstruction& mesh) {
   std::vector<analysis::RegionComponents> components;
   for (MaterialId m = 0; m < MaterialId(mesh.materials.size()); ++m) {
     components.push_back(analysis::region_components(mesh, m));
     if (components.back().surface_components == 0) continue;
-    analysis::write_region_surface(analysis::region_surface(mesh, m), surface_path(args, mesh.materials[m]));
+    const std::string path =
+        args.surfaces + analysis::region_file_stem(mesh, m) + "." + args.surface_format;
+    analysis::write_region_surface(analysis::region_surface(mesh, m), path);
   }
   return components;
 }
@@ -71,14 +53,9 @@ double share(CellIndex part, CellIndex whole) { return whole > 0 ? double(part) 
 nlohmann::json seed_json(const Seed& seed, const Reconstruction& mesh,
                          const std::vector<analysis::RegionComponents>& components, const Timings& t) {
   const SeedStatistics& s = seed.statistics;
-  nlohmann::json j;
-  j["subdivisions"] = seed.subdivisions;
+  nlohmann::json j = seed_statistics_json(seed.subdivisions, s);
   j["cells"] = seed.grid.cell_count();
-  j["mixed_cells"] = s.mixed_cells;
-  j["marching_cells"] = s.marching_cells;
-  j["discrete_cells"] = s.discrete_cells;
   j["marching_share"] = share(s.marching_cells, s.mixed_cells);
-  j["potts_sweeps"] = s.potts_sweeps;
   j["faces"] = mesh.faces.size();
   j["vertices"] = mesh.points.size();
   if (!components.empty()) {

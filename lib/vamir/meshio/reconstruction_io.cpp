@@ -371,6 +371,18 @@ std::string format_list() { return ".vtk, .vtp, .ply, .obj, .off, .stl"; }
 
 }  // namespace
 
+bool is_reconstruction_file(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != "vtk") return ext == "vtp" || ext == "ply" || ext == "obj";
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 6 && std::getline(in, line); ++i)
+    if (line.rfind("DATASET", 0) == 0) return line.find("POLYDATA") != std::string::npos;
+  return false;
+}
+
 MeshFormat mesh_format_from_path(const std::string& path) {
   const std::size_t dot = path.find_last_of('.');
   const std::size_t slash = path.find_last_of('/');

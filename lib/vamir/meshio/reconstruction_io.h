@@ -37,6 +37,10 @@ enum class MeshFormat { vtk, vtp, ply, obj, off, stl };
 /// \throw UsageError naming the known extensions for any other.
 MeshFormat mesh_format_from_path(const std::string& path);
 
+/// True when `path` names a reconstruction rather than a fraction file: .vtp, .ply or .obj, or a
+/// legacy .vtk whose header's DATASET line is POLYDATA (legacy files hold either).
+bool is_reconstruction_file(const std::string& path);
+
 /// A named scalar array with one value per face or per point, e.g. "cell_error" for pseudocolor.
 struct DataArray {
   std::string name;

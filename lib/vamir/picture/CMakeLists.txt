@@ -3,6 +3,7 @@
 add_library(vamir_picture STATIC
   chart.cpp
   fraction_picture.cpp
+  mesh_picture.cpp
   picture.cpp
   plot.cpp
   render3d.cpp

@@ -9,27 +9,6 @@
 namespace vamir::analysis {
 namespace {
 
-std::string extension(RegionFormat format) {
-  switch (format) {
-    case RegionFormat::ply:
-      return "ply";
-    case RegionFormat::obj:
-      return "obj";
-    case RegionFormat::stl:
-      return "stl";
-  }
-  return "ply";
-}
-
-std::string file_name(const Reconstruction& r, MaterialId m) {
-  std::string name = std::size_t(m) < r.materials.size() && !r.materials[m].empty()
-                         ? r.materials[m]
-                         : "material_" + std::to_string(m);
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
-  return name;
-}
-
 /// The materials with at least one face that has them on exactly one side.
 std::vector<MaterialId> present_materials(const Reconstruction& r) {
   std::set<MaterialId> present;
@@ -45,8 +24,29 @@ std::vector<MaterialId> present_materials(const Reconstruction& r) {
 
 RegionFormat region_format_from_name(const std::string& name) {
   for (const RegionFormat f : {RegionFormat::ply, RegionFormat::obj, RegionFormat::stl})
-    if (name == extension(f)) return f;
+    if (name == region_format_extension(f)) return f;
   throw UsageError("unknown region surface format '" + name + "' (known: ply, obj, stl)");
+}
+
+std::string region_format_extension(RegionFormat format) {
+  switch (format) {
+    case RegionFormat::ply:
+      return "ply";
+    case RegionFormat::obj:
+      return "obj";
+    case RegionFormat::stl:
+      return "stl";
+  }
+  return "ply";
+}
+
+std::string region_file_stem(const Reconstruction& r, MaterialId m) {
+  std::string name = std::size_t(m) < r.materials.size() && !r.materials[m].empty()
+                         ? r.materials[m]
+                         : "material_" + std::to_string(m);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return name;
 }
 
 std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
@@ -58,13 +58,13 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
   std::vector<RegionFile> files;
   std::set<std::string> names;
   for (const MaterialId m : materials) {
-    const std::string name = file_name(reconstruction, m);
+    const std::string name = region_file_stem(reconstruction, m);
     if (!names.insert(name).second)
       throw UsageError("two materials would both be written to " + name + "." +
-                       extension(options.format) + "; rename one of them");
+                       region_format_extension(options.format) + "; rename one of them");
     files.push_back(
         {m,
-         (std::filesystem::path(directory) / (name + "." + extension(options.format))).string()});
+         (std::filesystem::path(directory) / (name + "." + region_format_extension(options.format))).string()});
   }
   // Every surface first: a region that is not closed fails the call before the directory or any
   // file is made.

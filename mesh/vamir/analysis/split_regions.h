@@ -22,11 +22,13 @@ struct RegionFile {
   std::string path;
 };
 
+/// A file name for material `m`'s region (without extension): its name with characters other than
+/// letters, digits, '-' and '_' replaced by '_', or `material_<id>` when it has no name.
+std::string region_file_stem(const Reconstruction& reconstruction, MaterialId m);
+
 /// Writes the closed, outward-oriented surface of every material that has faces (region_surface)
 /// into `directory` (created when missing) through write_region_surface, so each file is written
-/// to a temporary name and renamed. A file is named after its material: the name with characters
-/// other than letters, digits, '-' and '_' replaced by '_' (`material_<id>` when the
-/// reconstruction has no names), plus the format's extension. Every surface is built before the
+/// to a temporary name and renamed. A file is named region_file_stem plus the format's extension. Every surface is built before the
 /// first file is written. Returns the files in material order.
 /// \throw UsageError when the reconstruction is not 3D, or two materials' file names coincide.
 /// \throw InputError when a region is not closed (region_surface), the directory cannot be made,
@@ -37,5 +39,8 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
 
 /// "ply", "obj" or "stl". \throw UsageError naming the known names for another.
 RegionFormat region_format_from_name(const std::string& name);
+
+/// The file extension of `format`, without the dot.
+std::string region_format_extension(RegionFormat format);
 
 }  // namespace vamir::analysis
