@@ -3,11 +3,13 @@
 find_package(OpenVDB REQUIRED)
 
 add_library(vamir_levelset STATIC
+  vamir/levelset/cell_block.cpp
   vamir/levelset/fields.cpp
   vamir/levelset/level_set_evolution.cpp
   vamir/levelset/levelset_options.cpp
   vamir/levelset/levelset_strategy.cpp
-  vamir/levelset/partition_geometry.cpp
+  vamir/levelset/partition_mesh.cpp
+  vamir/levelset/partition_volumes.cpp
   vamir/levelset/vdb_fractions.cpp
   vamir/levelset/voxel_lattice.cpp
 )

@@ -2,6 +2,10 @@
 # fractions.
 add_library(vamir_metric STATIC
   interface_mismatch.cpp
+  mean_normal_angle.cpp
+  open_boundary.cpp
+  reconstruction_check.cpp
+  region_volumes.cpp
   score.cpp
 )
 target_link_libraries(vamir_metric PUBLIC vamir_model PRIVATE vamir_geometry)

@@ -2,6 +2,10 @@
 # mesh.
 add_library(vamir_mesh STATIC
   active_interface.cpp
+  active_interface_coarsening.cpp
+  active_interface_move_checks.cpp
+  active_interface_state.cpp
+  active_interface_sweep.cpp
   explicit_strategy.cpp
   interface_mesh.cpp
   intersection.cpp

@@ -1,7 +1,7 @@
 #pragma once
-// Internal to the geometry concern (clip.cpp, score.cpp): small convex pieces (segments, polygons)
-// split exactly along axis-aligned planes, and the slicing of any such piece into the cells of one
-// grid axis (DESIGN: "Exact geometry").
+// Internal to the geometry concern (clip.cpp, metric/region_volumes.cpp): small convex pieces
+// (segments, polygons) split exactly along axis-aligned planes, and the slicing of any such piece
+// into the cells of one grid axis (DESIGN: "Exact geometry").
 //
 // The robustness rule, after Powell and Abel (2015, r3d): each split classifies every vertex once,
 // by the exact comparison of its coordinate with the plane; a new point is made only on an edge
