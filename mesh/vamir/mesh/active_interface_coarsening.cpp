@@ -6,6 +6,8 @@
 #include "vamir/mesh/detail/active_interface_state.h"
 #include "vamir/mesh/intersection.h"
 
+// Coarsening of the active interface's mesh by edge collapses (ActiveInterfaceOptions::coarsening).
+
 namespace vamir::mesh::detail {
 namespace {
 

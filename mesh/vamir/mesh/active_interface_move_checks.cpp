@@ -6,6 +6,9 @@
 #include "vamir/mesh/detail/active_interface_state.h"
 #include "vamir/mesh/intersection.h"
 
+// The tests a candidate move of the active interface must pass (active_interface.h, "A move is
+// rejected"): domain, edge extent, flips and quality, folds, crossings of nearby faces.
+
 namespace vamir::mesh::detail {
 namespace {
 

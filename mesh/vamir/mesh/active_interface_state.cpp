@@ -6,6 +6,9 @@
 #include "vamir/geometry/clip.h"
 #include "vamir/mesh/subdivision.h"
 
+// The active interface's state: set-up, connectivity, the incremental volumes and the swept-volume
+// update of a move (active_interface.h, "Volumes").
+
 namespace vamir::mesh::detail {
 namespace {
 

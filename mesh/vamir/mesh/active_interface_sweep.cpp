@@ -8,6 +8,9 @@
 
 #include "vamir/mesh/detail/active_interface_state.h"
 
+// One sweep of the active interface (section 5): the forces, the update of a control point, and
+// the coloured blocks updated in parallel (active_interface.h, "Parallel updates").
+
 namespace vamir::mesh::detail {
 namespace {
 
