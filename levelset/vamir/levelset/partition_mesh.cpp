@@ -9,6 +9,8 @@
 #include "vamir/levelset/detail/cell_block.h"
 #include "vamir/levelset/detail/partition_geometry.h"
 
+// The partition's interface and domain-boundary mesh (partition_geometry.h: partition_mesh).
+
 namespace vamir::levelset::detail {
 namespace {
 

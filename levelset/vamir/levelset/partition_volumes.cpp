@@ -9,6 +9,8 @@
 #include "vamir/levelset/detail/cell_block.h"
 #include "vamir/levelset/detail/partition_geometry.h"
 
+// The exact per-cell volumes of the partition's regions (partition_geometry.h: cell_volumes).
+
 namespace vamir::levelset::detail {
 namespace {
 
