@@ -11,8 +11,6 @@
 #include "vamir/metric/detail/reconstruction_check.h"
 #include "vamir/metric/score.h"
 
-// Exact region volumes per cell (score.h: region_volumes).
-
 namespace vamir::inline metric {
 namespace {
 
@@ -26,14 +24,14 @@ constexpr std::size_t faces_per_chunk = 4096;
 constexpr std::int64_t columns_per_block = 256;
 
 // ---------------------------------------------------------------------------------------------
-// Region volumes by the divergence theorem (DESIGN: "The metric"). For a closed region R with
-// outward normals, the indicator is 1_R(x, z) = sum over faces f above x of sign(n_z(f)) [z <
-// T_f(x)] (T_f the face's height over the footprint point x; the last grid axis is "z"). So the
-// volume of R in cell (column, layer k) is the sum over faces of the signed projected integral of
-// clamp(T_f - z_k, 0, dz_k): each face's projection is clipped to the column footprints, and in
-// each column the layers the face passes through get the exact integral of a linear function
-// over the clipped polygon (segment in 2D), while every layer wholly below it gets dz_k times its
-// signed projected area, accumulated once per column and swept down at the end.
+// Region volumes by the divergence theorem (docs/ARCHITECTURE.md, "The metric"). For a closed
+// region R with outward normals, the indicator is 1_R(x, z) = sum over faces f above x of
+// sign(n_z(f)) [z < T_f(x)] (T_f the face's height over the footprint point x; the last grid axis
+// is "z"). So the volume of R in cell (column, layer k) is the sum over faces of the signed
+// projected integral of clamp(T_f - z_k, 0, dz_k): each face's projection is clipped to the column
+// footprints, and in each column the layers the face passes through get the exact integral of a
+// linear function over the clipped polygon (segment in 2D), while every layer wholly below it gets
+// dz_k times its signed projected area, accumulated once per column and swept down at the end.
 // ---------------------------------------------------------------------------------------------
 
 // The cells as columns along the last axis: cell = column + columns * layer.

@@ -1,6 +1,6 @@
 #pragma once
-// The metric (DESIGN: "The metric"): exact per-cell, per-material volumes of a reconstruction's
-// closed regions, computed from its faces alone, and the error figures derived from them.
+// The metric (docs/ARCHITECTURE.md, "The metric"): exact per-cell, per-material volumes of a
+// reconstruction's closed regions, computed from its faces alone, and the errors derived from them.
 #include <cstdint>
 #include <span>
 #include <vector>
