@@ -54,6 +54,10 @@ set_tests_properties(cli_reconstruct_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_interrupt_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_interrupt_test PROPERTIES LABELS e2e TIMEOUT 600)
 
+# The layout rules of docs/ARCHITECTURE.md on the source tree.
+add_test(NAME layout_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.py)
+set_tests_properties(layout_test PROPERTIES LABELS unit)
+
 # Every generated case through every strategy reproduces its recorded mesh byte for byte.
 add_test(NAME reproduction_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reproduction_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(reproduction_test PROPERTIES LABELS e2e TIMEOUT 600)
