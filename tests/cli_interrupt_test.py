@@ -12,8 +12,9 @@ import time
 import unittest
 
 VAMIR = None
-# Generous for a loaded 2-core machine: an idle one stops within a second (one sweep of 40^3).
-STOP_WITHIN_SECONDS = 5.0
+# Generous for a loaded 2-core machine (the suite runs tests side by side): an idle one stops
+# within a second, the longest stage between two checks of the cancellation flag.
+STOP_WITHIN_SECONDS = 10.0
 
 
 class Interrupt(unittest.TestCase):

@@ -8,6 +8,7 @@ add_library(vamir_analysis STATIC
 )
 target_include_directories(vamir_analysis PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/mesh> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vamir_analysis PUBLIC vamir_model PRIVATE vamir_meshio OpenMeshCore OpenMeshTools)
+# region_surfaces.h hands out OpenMesh meshes, so OpenMesh is part of the interface.
+target_link_libraries(vamir_analysis PUBLIC vamir_model OpenMeshCore PRIVATE vamir_meshio OpenMeshTools)
 target_compile_definitions(vamir_analysis PRIVATE _USE_MATH_DEFINES)
 vamir_library(vamir_analysis)

@@ -40,6 +40,7 @@ StrategyResult ExplicitStrategy::evolve(const Problem& problem, const Seed& seed
   StrategyResult result;
   auto start = std::chrono::steady_clock::now();
   Reconstruction initial = seed_mesh(seed);
+  control.check();
   result.stage_seconds.emplace_back("seed_mesh", seconds_since(start));
   start = std::chrono::steady_clock::now();
   ActiveInterfaceResult evolved =
