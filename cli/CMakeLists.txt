@@ -1,6 +1,7 @@
 add_executable(vamir
   main.cpp
   compare_command.cpp
+  convert_command.cpp
   evolution_options.cpp
   generate_command.cpp
   info_command.cpp

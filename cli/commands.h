@@ -14,5 +14,6 @@ void add_stats_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_convert_command(CLI::App& app);
 
 }  // namespace vamir::cli

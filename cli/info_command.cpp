@@ -1,4 +1,4 @@
-// `vamir info FILE [--spacing H..] [--origin X..] [--json]`
+// `vamir info FILE|CASE_DIR [--spacing H..] [--origin X..] [--time T] [--json]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -16,6 +16,30 @@ struct InfoArguments {
   ReadOptions input;
   bool json = false;
 };
+
+nlohmann::json cleanup_json(const ProblemRead& read) {
+  const CleanupReport& c = *read.cleanup;
+  return {{"time", read.time},
+          {"processors", read.processors},
+          {"cleanup",
+           {{"changed_cells", c.changed_cells},
+            {"clipped_cells", c.clipped_cells},
+            {"renormalized_cells", c.renormalized_cells},
+            {"max_change", c.max_change},
+            {"max_outside", c.max_outside},
+            {"max_sum_deviation", c.max_sum_deviation}}}};
+}
+
+/// What reading a case directory chose and changed: its time and the solver-tolerance cleanup.
+void print_case(const ProblemRead& read) {
+  const CleanupReport& c = *read.cleanup;
+  std::cout << "  OpenFOAM case: time " << read.time;
+  if (read.processors > 0) std::cout << ", " << read.processors << " processors";
+  std::cout << std::setprecision(3) << "\n  solver-tolerance cleanup: " << c.changed_cells
+            << " of " << c.cells << " cells changed, by at most " << c.max_change
+            << " (fractions up to " << c.max_outside << " outside [0, 1], sums up to "
+            << c.max_sum_deviation << " off 1)\n";
+}
 
 nlohmann::json info_json(const Problem& problem, const ProblemSummary& s) {
   nlohmann::json j;
@@ -65,12 +89,16 @@ void print_text(const std::string& path, const Problem& problem, const ProblemSu
 }
 
 void run_info(const InfoArguments& args) {
-  const Problem problem = read_problem(args.path, args.input);
-  const ProblemSummary s = summarize(problem);
-  if (args.json)
-    std::cout << std::setw(2) << info_json(problem, s) << "\n";
-  else
-    print_text(args.path, problem, s);
+  const ProblemRead read = read_problem_with_report(args.path, args.input);
+  const ProblemSummary s = summarize(read.problem);
+  if (args.json) {
+    nlohmann::json j = info_json(read.problem, s);
+    if (read.cleanup) j["openfoam"] = cleanup_json(read);
+    std::cout << std::setw(2) << j << "\n";
+    return;
+  }
+  print_text(args.path, read.problem, s);
+  if (read.cleanup) print_case(read);
 }
 
 }  // namespace
@@ -78,7 +106,9 @@ void run_info(const InfoArguments& args) {
 void add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArguments>();
   CLI::App* cmd = app.add_subcommand("info", "Describe a fraction file: grid, materials, mixed cells");
-  cmd->add_option("FILE", args->path, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  cmd->add_option("FILE", args->path,
+                  "Fraction file (.vtk, .vti, .vtr, .vtu, .npy, .vdb) or OpenFOAM case directory")
+      ->required();
   add_input_options(cmd, args->input);
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] { run_info(*args); });

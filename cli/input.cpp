@@ -53,6 +53,9 @@ void add_input_options(CLI::App* command, ReadOptions& options) {
         options.origin = axis_values(text, "--origin", NpyReadOptions{}.origin);
       },
       ".npy input: the grid's lowest corner X, or X,Y[,Z] (default 0)");
+  command->add_option_function<std::string>(
+      "--time", [&options](const std::string& text) { options.time = text; },
+      "OpenFOAM case directory: the time to read, by name or value, or latest (default latest)");
 }
 
 }  // namespace vamir::cli

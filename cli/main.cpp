@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   vamir::cli::add_render_command(app);
   vamir::cli::add_plot_command(app);
   vamir::cli::add_compare_command(app);
+  vamir::cli::add_convert_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,7 +9,7 @@ add_library(vamir_api STATIC
 )
 target_link_libraries(vamir_api PUBLIC
   vamir_model vamir_geometry vamir_metric vamir_io vamir_meshio vamir_cases vamir_topology
-  vamir_strategy vamir_baselines vamir_picture vamir_mesh vamir_analysis vamir_levelset)
+  vamir_strategy vamir_baselines vamir_picture vamir_openfoam vamir_mesh vamir_analysis vamir_levelset)
 vamir_warnings(vamir_api)
 add_library(vamir::vamir ALIAS vamir_api)
 set_target_properties(vamir_api PROPERTIES EXPORT_NAME vamir)

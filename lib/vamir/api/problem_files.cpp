@@ -5,6 +5,8 @@
 #include "vamir/error.h"
 #include "vamir/io/npy_io.h"
 #include "vamir/levelset/vdb_fractions.h"
+#include "vamir/openfoam/case_layout.h"
+#include "vamir/openfoam/case_reader.h"
 
 namespace vamir::inline api {
 
@@ -14,8 +16,21 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-Problem read_problem(const std::string& path, const ReadOptions& options) {
+namespace {
+
+ProblemRead read_case_directory(const std::string& path, const ReadOptions& options) {
+  CaseReadOptions read;
+  read.time = options.time.value_or(read.time);
+  read.field_selection = CaseFields::every;
+  CaseRead c = read_case(path, read);
+  return {std::move(c.problem), c.time, c.processors, c.cleanup};
+}
+
+Problem read_file(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
+  if (options.time)
+    throw UsageError("--time (a time to read) applies to OpenFOAM case directories only; " + path +
+                     " is a file");
   if (ext == ".npy") {
     NpyReadOptions npy;
     npy.spacing = options.spacing.value_or(npy.spacing);
@@ -27,6 +42,24 @@ Problem read_problem(const std::string& path, const ReadOptions& options) {
                      "inputs only; " + path + " carries its own grid");
   if (ext == ".vdb") return levelset::read_vdb_fractions(path);
   return read_fractions(path);
+}
+
+}  // namespace
+
+ProblemRead read_problem_with_report(const std::string& path, const ReadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(path, ec)) return {read_file(path, options), "", 0, {}};
+  if (options.spacing || options.origin)
+    throw UsageError("--spacing and --origin apply to .npy inputs only; " + path +
+                     " is a case directory, whose mesh carries its grid");
+  if (!is_case_directory(path))
+    throw InputError(path + ": a directory that is not an OpenFOAM case (no constant/polyMesh/"
+                     "faces, nor processor0/constant/polyMesh/faces)");
+  return read_case_directory(path, options);
+}
+
+Problem read_problem(const std::string& path, const ReadOptions& options) {
+  return read_problem_with_report(path, options).problem;
 }
 
 void write_problem(const Problem& problem, const std::string& path, const WriteOptions& options) {

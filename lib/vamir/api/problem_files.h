@@ -1,27 +1,52 @@
 #pragma once
-// Problems in every format vamir reads and writes, chosen by the path's extension: .npy (NumPy
-// arrays, io/npy_io.h), .vdb (OpenVDB fog volumes, levelset/vdb_fractions.h), and otherwise the
-// VTK files of io/fraction_io.h (recognized by their content).
+// Problems in every format vamir reads and writes: an OpenFOAM case directory (openfoam/
+// case_reader.h), and files chosen by the path's extension: .npy (NumPy arrays, io/npy_io.h),
+// .vdb (OpenVDB fog volumes, levelset/vdb_fractions.h), and otherwise the VTK files of
+// io/fraction_io.h (recognized by their content).
 #include <optional>
 #include <string>
 
 #include "vamir/io/fraction_io.h"
+#include "vamir/openfoam/cleanup.h"
 #include "vamir/problem.h"
 #include "vamir/vec.h"
 
 namespace vamir::inline api {
 
-/// How to read inputs that carry no grid geometry (.npy). Unset: the reader's default (origin 0,
-/// spacing 1); other formats carry their own grid and must leave both unset.
+/// How to read an input. Each option applies to some inputs only; unset means the reader's
+/// default, and setting one for an input it does not apply to is a usage error.
 struct ReadOptions {
-  std::optional<Vec3> spacing;  ///< cell size per axis, world units (2D: z ignored)
-  std::optional<Vec3> origin;   ///< world position of the grid's lowest corner (2D: z ignored)
+  /// .npy: cell size per axis, world units (2D: z ignored). Unset: 1.
+  std::optional<Vec3> spacing;
+  /// .npy: world position of the grid's lowest corner (2D: z ignored). Unset: 0.
+  std::optional<Vec3> origin;
+  /// OpenFOAM case directories: the time directory to read, by name or value ("0.10" finds 0.1),
+  /// or "latest". Unset: the latest time.
+  std::optional<std::string> time;
 };
 
-/// Reads and validates the fraction file at `path`, by its extension (any letter case).
+/// A problem with what reading it involved beyond the file's own values.
+struct ProblemRead {
+  Problem problem;
+  /// OpenFOAM case directories: the time directory read ("" for files).
+  std::string time;
+  /// OpenFOAM case directories: the processor directories read (0 for a reconstructed case).
+  int processors = 0;
+  /// OpenFOAM case directories: the cells whose solver-written fractions were clipped to [0, 1]
+  /// and renormalised within the solver tolerance (openfoam/cleanup.h); unset for files.
+  std::optional<CleanupReport> cleanup;
+};
+
+/// Reads and validates the problem at `path`: an OpenFOAM case directory (see
+/// openfoam::is_case_directory) with the phases' fractions and every volScalarField and
+/// volVectorField (as components _x, _y, _z) of the chosen time as cell fields; else a file by
+/// its extension (any letter case).
 /// \throw InputError as the format's reader does (one line naming the file, and the cell and the
-/// rule where a fraction is wrong); UsageError when a spacing or origin is given for a format
-/// that carries its own grid.
+/// rule where a fraction is wrong); UsageError when an option is given for an input it does not
+/// apply to.
+ProblemRead read_problem_with_report(const std::string& path, const ReadOptions& options = {});
+
+/// read_problem_with_report(path, options).problem.
 Problem read_problem(const std::string& path, const ReadOptions& options = {});
 
 /// Writes `problem` to `path` by its extension, atomically: .npy and .vdb by their writers

@@ -5,8 +5,10 @@ add_library(vamir_io STATIC
   npy_io.cpp
   vtk_dataset.cpp
   vtk_legacy.cpp
+  vtk_unstructured.cpp
   vtk_xml.cpp
   xml.cpp
+  xml_arrays.cpp
 )
 target_link_libraries(vamir_io PUBLIC vamir_model PRIVATE ZLIB::ZLIB)
 vamir_library(vamir_io)

@@ -19,6 +19,8 @@ namespace {
 
 constexpr std::string_view fractions_array = "fractions";
 constexpr std::string_view material_prefix = "vf_";
+constexpr std::string_view openfoam_prefix = "alpha.";
+constexpr std::string_view complement_prefix = "not_";
 
 struct FormatEntry {
   FractionFormat format;
@@ -70,7 +72,7 @@ bool starts_with(std::string_view s, std::string_view prefix) {
   return s.substr(0, prefix.size()) == prefix;
 }
 
-enum class MaterialRule { fractions_array, prefixed_arrays, floating_arrays };
+enum class MaterialRule { fractions_array, prefixed_arrays, openfoam_alphas, floating_arrays };
 
 struct MaterialArrays {
   MaterialRule rule = MaterialRule::floating_arrays;
@@ -88,6 +90,12 @@ MaterialArrays material_arrays(const std::vector<VtkCellArray>& arrays) {
   for (std::size_t i = 0; i < arrays.size(); ++i)
     if (single(i) && arrays[i].name.size() > material_prefix.size() &&
         starts_with(arrays[i].name, material_prefix))
+      chosen.indices.push_back(i);
+  if (!chosen.indices.empty()) return chosen;
+  chosen.rule = MaterialRule::openfoam_alphas;
+  for (std::size_t i = 0; i < arrays.size(); ++i)
+    if (single(i) && arrays[i].name.size() > openfoam_prefix.size() &&
+        starts_with(arrays[i].name, openfoam_prefix))
       chosen.indices.push_back(i);
   if (!chosen.indices.empty()) return chosen;
   chosen.rule = MaterialRule::floating_arrays;
@@ -139,10 +147,19 @@ Problem problem_from(VtkCellData data, const std::string& source) {
     std::vector<const double*> columns;
     for (const std::size_t i : chosen) {
       const std::string& name = data.arrays[i].name;
-      p.materials.push_back(materials.rule == MaterialRule::prefixed_arrays
-                                ? name.substr(material_prefix.size())
+      p.materials.push_back(materials.rule == MaterialRule::prefixed_arrays ? name.substr(material_prefix.size())
+                            : materials.rule == MaterialRule::openfoam_alphas
+                                ? name.substr(openfoam_prefix.size())
                                 : name);
       columns.push_back(data.arrays[i].values.data());
+    }
+    // interFoam writes the first phase's alpha only; the second phase is the rest of the cell.
+    std::vector<double> complement;
+    if (materials.rule == MaterialRule::openfoam_alphas && chosen.size() == 1) {
+      complement.resize(std::size_t(cells));
+      for (CellIndex c = 0; c < cells; ++c) complement[std::size_t(c)] = 1 - columns[0][c];
+      p.materials.push_back(std::string(complement_prefix) + p.materials[0]);
+      columns.push_back(complement.data());
     }
     p.fractions = Fractions::from_dense(
         cells, int(columns.size()), [&](CellIndex c, int m) { return columns[std::size_t(m)][c]; });

@@ -4,7 +4,9 @@
 //
 // Grids. A .vtk file holds DATASET STRUCTURED_POINTS (DIMENSIONS are point counts, cells + 1;
 // ORIGIN; SPACING) or DATASET RECTILINEAR_GRID (X/Y/Z_COORDINATES); a .vti file a uniform
-// ImageData (WholeExtent, Origin, Spacing, identity Direction); a .vtr file a RectilinearGrid.
+// ImageData (WholeExtent, Origin, Spacing, identity Direction); a .vtr file a RectilinearGrid; a
+// .vtu file an UnstructuredGrid (read only) whose hexahedra, voxels, quads or pixels are the boxes
+// of one rectilinear lattice (detail/vtk_unstructured.h), its cells taken into grid order.
 // A 2D problem is a grid with one point along z (DIMENSIONS nx+1 ny+1 1, WholeExtent "0 nx 0 ny
 // 0 0"); it maps to vamir's 2D Grid (nodes[2] = {0, 1}) and is written back in that form.
 //
@@ -15,7 +17,10 @@
 //     array is a field.
 //  2. Otherwise each floating-point, one-component cell array named `vf_<name>` is the material
 //     `<name>`, in the order of the file; every other cell array is a field.
-//  3. Otherwise every floating-point, one-component cell array is a material named after the
+//  3. Otherwise each floating-point, one-component cell array named `alpha.<phase>` (OpenFOAM's
+//     phase fractions, as foamToVTK writes them) is the material `<phase>`; a single one is
+//     interFoam's first phase, whose second phase (1 - alpha) becomes the material `not_<phase>`.
+//  4. Otherwise every floating-point, one-component cell array is a material named after the
 //     array; integer arrays (vtkGhostType, ids) and multi-component arrays are fields.
 // Fields keep their names; a multi-component field array becomes one field per component, named
 // `<array>_<component name>` (or `<array>_<i>`). Point data, dataset-level field data and string
@@ -64,11 +69,12 @@ struct WriteOptions {
 };
 
 /// Reads a fraction file. The format is recognized from the content (a legacy header
-/// `# vtk DataFile Version` or an XML `<VTKFile type="ImageData|RectilinearGrid">`), whatever
+/// `# vtk DataFile Version` or an XML `<VTKFile type="ImageData|RectilinearGrid|UnstructuredGrid">`), whatever
 /// the extension. The problem is validated (vamir::validate) before it is returned.
 /// \throw InputError, with a one-line message starting with `path`, when the file cannot be read,
-/// is malformed or truncated, declares sizes beyond limits.h or beyond the file's length, or
-/// breaks a fraction rule (the message then names the cell).
+/// is malformed or truncated, declares sizes beyond limits.h or beyond the file's length, breaks a
+/// fraction rule (the message then names the cell), or is an unstructured grid off a lattice (the
+/// message names the first cell that breaks it).
 Problem read_fractions(const std::string& path);
 
 /// Writes `problem` to `path` through write_atomically, in options.format (automatic: by the

@@ -11,15 +11,26 @@
 namespace vamir::inline openfoam {
 namespace {
 
-/// The cell fields asked for, vector names expanded into their components, checked once each.
+/// The cell fields asked for, vector names expanded into their components, checked once each;
+/// with CaseFields::every, the time's field files come first and may be named again.
 std::vector<std::string> field_names(const std::string& time_dir,
-                                     const std::vector<std::string>& asked) {
+                                     const std::vector<std::string>& phases,
+                                     const CaseReadOptions& options) {
   std::vector<std::string> names;
-  for (const std::string& name : asked)
+  if (options.field_selection == CaseFields::every) {
+    std::vector<std::string> alpha_files;
+    for (const std::string& phase : phases) alpha_files.push_back("alpha." + phase);
+    for (const std::string& name : cell_field_files(time_dir, alpha_files))
+      for (const std::string& field : expand_field_name(time_dir, name)) names.push_back(field);
+  }
+  const std::size_t listed = names.size();
+  for (const std::string& name : options.fields)
     for (const std::string& field : expand_field_name(time_dir, name)) {
-      if (std::find(names.begin(), names.end(), field) != names.end())
+      const auto seen = std::find(names.begin(), names.end(), field);
+      if (seen == names.end())
+        names.push_back(field);
+      else if (seen - names.begin() >= std::ptrdiff_t(listed))
         throw UsageError("the cell field '" + field + "' is asked for twice");
-      names.push_back(field);
     }
   return names;
 }
@@ -56,7 +67,7 @@ CaseRead read_case(const std::string& case_dir, const CaseReadOptions& options) 
   const auto cells = std::size_t(problem.grid.cell_count());
   std::vector<std::vector<double>> fractions(phases.size(), std::vector<double>(cells));
   const std::vector<std::string> fields =
-      field_names(parts.front() + "/" + time.name, options.fields);
+      field_names(parts.front() + "/" + time.name, phases, options);
   for (const std::string& name : fields)
     problem.fields.push_back({name, std::vector<double>(cells)});
 

@@ -19,12 +19,20 @@
 
 namespace vamir::inline openfoam {
 
+/// Which cell fields besides the phases a case read carries.
+enum class CaseFields {
+  listed,  ///< CaseReadOptions::fields only
+  every,   ///< every volScalarField and volVectorField of the time (as components), then `fields`
+};
+
 struct CaseReadOptions {
   /// A time directory's name (or value: "0.10" finds 0.1), or "latest".
   std::string time = "latest";
   /// Cell fields to carry: volScalarField names (p_rgh, T), volVectorField components
   /// (U_x, U_y, U_z), or a volVectorField's name for its three components.
   std::vector<std::string> fields;
+  /// Whether the time's other fields come along too (as the VTK readers keep every array).
+  CaseFields field_selection = CaseFields::listed;
   /// How far fractions may be outside [0, 1], and sums off 1, before they are refused.
   double solver_tolerance = CleanupOptions{}.solver_tolerance;
   /// Which copy of a case that has both (reconstructed and decomposed) to read.

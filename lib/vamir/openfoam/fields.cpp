@@ -1,5 +1,8 @@
 #include "vamir/openfoam/fields.h"
 
+#include <algorithm>
+#include <filesystem>
+
 #include "vamir/error.h"
 #include "vamir/openfoam/foam_file.h"
 #include "vamir/openfoam/foam_lists.h"
@@ -94,6 +97,30 @@ std::vector<std::string> expand_field_name(const std::string& time_dir, const st
   throw InputError(time_dir + ": no field '" + name + "' (no file " + name +
                    (axis >= 0 ? ", nor a volVectorField " + name.substr(0, name.size() - 2) : "") +
                    ")");
+}
+
+std::vector<std::string> cell_field_files(const std::string& time_dir,
+                                          const std::vector<std::string>& skipped) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(time_dir, ec)) {
+    if (!entry.is_regular_file(ec)) continue;
+    std::string name = entry.path().filename().string();
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, ".gz") == 0)
+      name.resize(name.size() - 3);
+    if (std::find(skipped.begin(), skipped.end(), name) != skipped.end() ||
+        std::find(names.begin(), names.end(), name) != names.end())
+      continue;
+    try {
+      const FoamFile file = read_foam_file(time_dir + "/" + name);
+      if (file.header.class_name == "volScalarField" || file.header.class_name == "volVectorField")
+        names.push_back(name);
+    } catch (const InputError&) {
+      // Not a field vamir reads (a log, a dictionary of another kind): left out.
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 std::vector<double> read_cell_field(const std::string& time_dir, const std::string& name,

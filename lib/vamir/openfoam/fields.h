@@ -25,6 +25,12 @@ CellValues read_cell_values(const std::string& path, std::int64_t cells);
 /// \throw InputError naming the directory when no such file or component exists.
 std::vector<std::string> expand_field_name(const std::string& time_dir, const std::string& name);
 
+/// The volScalarField and volVectorField files of `time_dir` (names without .gz, sorted), other
+/// than `skipped` (the phases' alpha files); files of other classes (surfaceScalarField phi, ...)
+/// and unreadable headers are passed over, since only the fields asked for by name must read.
+std::vector<std::string> cell_field_files(const std::string& time_dir,
+                                          const std::vector<std::string>& skipped);
+
 /// The values of one cell field named as expand_field_name returns them, read in `time_dir`.
 /// \throw InputError as read_cell_values.
 std::vector<double> read_cell_field(const std::string& time_dir, const std::string& name,

@@ -6,12 +6,11 @@
 #include <span>
 #include <sstream>
 
+#include "vamir/box_lattice.h"
 #include "vamir/error.h"
 
 namespace vamir::inline openfoam {
 namespace {
-
-const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
 
 constexpr const char* supported =
     "; vamir reads meshes whose cells are the boxes of one rectilinear lattice (blockMesh "
@@ -121,29 +120,6 @@ Box hexahedron_box(const PolyMesh& mesh, std::int64_t cell, std::span<const std:
   return box;
 }
 
-/// Sorted coordinates grouped into nodes: a gap above `tol` starts a new node, whose value is
-/// the median of its group (a value read from the file, not a mean of them).
-struct AxisNodes {
-  std::vector<double> nodes;
-  std::vector<double> lowest;  ///< the smallest coordinate of each node's group
-  int index(double x) const {
-    return int(std::upper_bound(lowest.begin(), lowest.end(), x) - lowest.begin()) - 1;
-  }
-};
-
-AxisNodes axis_nodes(std::vector<double> values, double tol) {
-  std::sort(values.begin(), values.end());
-  AxisNodes axis;
-  std::size_t start = 0;
-  for (std::size_t i = 1; i <= values.size(); ++i)
-    if (i == values.size() || values[i] - values[i - 1] > tol) {
-      axis.lowest.push_back(values[start]);
-      axis.nodes.push_back(values[start + (i - 1 - start) / 2]);
-      start = i;
-    }
-  return axis;
-}
-
 /// 2 when the mesh has empty patches (normal to z, one cell thick), else 3.
 int dimension_of(const std::vector<PolyMesh>& meshes, const Lattice& lattice, double tol) {
   bool empty = false;
@@ -168,99 +144,30 @@ int dimension_of(const std::vector<PolyMesh>& meshes, const Lattice& lattice, do
   return 2;
 }
 
-/// Every lattice cell filled by exactly one mesh cell.
-void check_filled(const std::vector<PolyMesh>& meshes, const Lattice& lattice) {
-  Grid grid;
-  grid.nodes = lattice.nodes;
-  std::vector<std::pair<std::int32_t, std::int64_t>> filler(std::size_t(grid.cell_count()),
-                                                            {-1, -1});
-  for (std::size_t m = 0; m < meshes.size(); ++m)
-    for (std::size_t c = 0; c < lattice.cells[m].size(); ++c) {
-      auto& slot = filler[std::size_t(lattice.cells[m][c])];
-      if (slot.first >= 0) {
-        const CellCoord ijk = grid.coord(lattice.cells[m][c]);
-        reject(meshes[m], std::int64_t(c),
-               "fills lattice cell (" + std::to_string(ijk[0]) + ", " + std::to_string(ijk[1]) +
-                   ", " + std::to_string(ijk[2]) + ") as cell " + std::to_string(slot.second) +
-                   " of " + meshes[std::size_t(slot.first)].directory + " does");
-      }
-      slot = {std::int32_t(m), std::int64_t(c)};
-    }
-  for (std::size_t g = 0; g < filler.size(); ++g)
-    if (filler[g].first < 0) {
-      const CellCoord ijk = grid.coord(CellIndex(g));
-      throw InputError(meshes.front().directory + ": no cell fills lattice cell (" +
-                       std::to_string(ijk[0]) + ", " + std::to_string(ijk[1]) + ", " +
-                       std::to_string(ijk[2]) + ") (a hole, as an obstacle leaves)" + supported);
-    }
-}
-
 }  // namespace
 
 Lattice lattice_of(const std::vector<PolyMesh>& meshes, const LatticeOptions& options) {
   if (!(options.node_tolerance > 0 && options.node_tolerance < 0.5))
     throw UsageError("the lattice node tolerance must be in (0, 0.5) of a cell");
   std::vector<std::vector<Box>> boxes(meshes.size());
-  double smallest = std::numeric_limits<double>::infinity();
-  std::int64_t total = 0;
+  LatticeSource source{{}, supported};
   for (std::size_t m = 0; m < meshes.size(); ++m) {
     const CompactLists faces = cell_faces(meshes[m]);
     boxes[m].reserve(std::size_t(meshes[m].cell_count));
     for (std::int64_t c = 0; c < meshes[m].cell_count; ++c) {
       const auto begin = std::size_t(faces.offsets[c]);
-      const Box box = hexahedron_box(
+      boxes[m].push_back(hexahedron_box(
           meshes[m], c, {faces.labels.data() + begin, std::size_t(faces.offsets[c + 1]) - begin},
-          options.node_tolerance);
-      for (int a = 0; a < 3; ++a) smallest = std::min(smallest, box.hi[a] - box.lo[a]);
-      boxes[m].push_back(box);
+          options.node_tolerance));
     }
-    total += meshes[m].cell_count;
+    source.part_names.push_back(meshes[m].directory);
   }
-  if (total == 0)
-    throw InputError((meshes.empty() ? std::string("the case") : meshes.front().directory) +
-                     ": the mesh has no cells");
-  const double tol = options.node_tolerance * smallest;
-
+  if (meshes.empty()) source.part_names.push_back("the case");
+  BoxLattice mapped = box_lattice(boxes, options.node_tolerance, source);
   Lattice lattice;
-  std::array<AxisNodes, 3> axes;
-  for (int a = 0; a < 3; ++a) {
-    std::vector<double> values;
-    values.reserve(2 * std::size_t(total));
-    for (const auto& mesh_boxes : boxes)
-      for (const Box& box : mesh_boxes) {
-        values.push_back(box.lo[a]);
-        values.push_back(box.hi[a]);
-      }
-    axes[a] = axis_nodes(std::move(values), tol);
-    lattice.nodes[a] = axes[a].nodes;
-  }
-  const CellCoord n{int(lattice.nodes[0].size()) - 1, int(lattice.nodes[1].size()) - 1,
-                    int(lattice.nodes[2].size()) - 1};
-  lattice.cells.resize(meshes.size());
-  for (std::size_t m = 0; m < meshes.size(); ++m) {
-    lattice.cells[m].resize(boxes[m].size());
-    for (std::size_t c = 0; c < boxes[m].size(); ++c) {
-      CellCoord ijk{};
-      for (int a = 0; a < 3; ++a) {
-        const int lo = axes[a].index(boxes[m][c].lo[a]), hi = axes[a].index(boxes[m][c].hi[a]);
-        if (hi != lo + 1)
-          reject(meshes[m], std::int64_t(c),
-                 "spans " + std::to_string(hi - lo) + " intervals of the " + axis_name(a) +
-                     " coordinates of the mesh's points, not 1");
-        ijk[a] = lo;
-      }
-      lattice.cells[m][c] = ijk[0] + CellIndex(n[0]) * (ijk[1] + CellIndex(n[1]) * ijk[2]);
-    }
-  }
-  // Fewer cells than the lattice has means holes, which check_filled names; a lattice far larger
-  // than the cells (scattered cells) is refused before its occupancy is allocated.
-  if (double(n[0]) * n[1] * n[2] > 8.0 * double(total) + 1024)
-    throw InputError(meshes.front().directory + ": the mesh's " + std::to_string(total) +
-                     " cells fill little of the " + std::to_string(n[0]) + " x " +
-                     std::to_string(n[1]) + " x " + std::to_string(n[2]) +
-                     " lattice of their coordinates" + supported);
-  check_filled(meshes, lattice);
-  lattice.dimension = dimension_of(meshes, lattice, tol);
+  lattice.nodes = std::move(mapped.nodes);
+  lattice.cells = std::move(mapped.cells);
+  lattice.dimension = dimension_of(meshes, lattice, mapped.tolerance);
   return lattice;
 }
 

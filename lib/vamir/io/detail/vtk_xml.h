@@ -1,5 +1,6 @@
 #pragma once
-// VTK XML files: ImageData (.vti) and RectilinearGrid (.vtr) with cell data.
+// VTK XML files: ImageData (.vti), RectilinearGrid (.vtr) and, read only, UnstructuredGrid (.vtu,
+// vtk_unstructured.h) with cell data.
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -12,7 +13,7 @@ namespace vamir::inline io::detail {
 bool is_vtk_xml(std::string_view bytes);
 
 /// Reads the grid and every numeric CellData array of a single-piece ImageData or
-/// RectilinearGrid: ascii, inline base64 binary, appended raw or base64 data; UInt32 or UInt64
+/// RectilinearGrid, or of an UnstructuredGrid on a lattice (cells in grid order): ascii, inline base64 binary, appended raw or base64 data; UInt32 or UInt64
 /// headers; either byte order; uncompressed or vtkZLibDataCompressor. String arrays, point data
 /// and dataset field data are ignored.
 /// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.

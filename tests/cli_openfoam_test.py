@@ -1,0 +1,254 @@
+#!/usr/bin/python3
+"""End-to-end tests of OpenFOAM case directories and VTK unstructured grids (.vtu) as inputs of
+every command: the bundled damBreak2d case (tests/openfoam/cases, made by make_test_cases.sh) read
+as a case directory, through its foamToVTK .vtu and as a converted fraction file gives one problem
+and one reconstruction; the decomposed copy reads the same; --time; bad files fail in one line.
+
+Run by ctest with the path of the vamir executable as the first argument. Uses Debian's
+python3-vtk9 and numpy to read the files vamir writes and to write .vtu files in every encoding."""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+VAMIR = None
+CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "openfoam", "cases")
+CASE = os.path.join(CASES, "damBreak2d")
+DECOMPOSED = os.path.join(CASES, "damBreak2d_decomposed")
+VTU = os.path.join(CASE, "VTK", "damBreak2d_0", "internal.vtu")  # foamToVTK of time 0.05
+
+
+def run(*args):
+    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True)
+
+
+def info(path, *options):
+    r = run("info", path, "--json", *options)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def read_vtr(path):
+    """Node coordinates and cell arrays of a RectilinearGrid vamir wrote."""
+    reader = vtk.vtkXMLRectilinearGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    nodes = [vtk_to_numpy(c) for c in (grid.GetXCoordinates(), grid.GetYCoordinates(), grid.GetZCoordinates())]
+    cells = grid.GetCellData()
+    arrays = {cells.GetArrayName(i): vtk_to_numpy(cells.GetArray(i)) for i in range(cells.GetNumberOfArrays())}
+    return nodes, arrays
+
+
+def read_mesh(path):
+    """Points, polygons and cell arrays of a reconstruction written as .vtp."""
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    cells = mesh.GetCellData()
+    arrays = {cells.GetArrayName(i): vtk_to_numpy(cells.GetArray(i)) for i in range(cells.GetNumberOfArrays())
+              if cells.GetArray(i) is not None}
+    return (vtk_to_numpy(mesh.GetPoints().GetData()), vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()),
+            vtk_to_numpy(mesh.GetPolys().GetOffsetsArray()), arrays)
+
+
+def foam_scalars(path):
+    """The internalField of an ascii volScalarField, parsed here independently of vamir."""
+    with open(path) as f:
+        text = f.read()
+    body = re.search(r"internalField\s+nonuniform\s+List<scalar>\s+(\d+)\s*\(([^)]*)\)", text)
+    values = [float(v) for v in body.group(2).split()]
+    assert len(values) == int(body.group(1))
+    return numpy.array(values)
+
+
+class Temp(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def expect_input_error(self, r, named):
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stdout, "")
+        lines = r.stderr.strip().split("\n")
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertIn(named, lines[0])
+        return lines[0]
+
+    def reconstruct(self, source, name, *options):
+        out = self.path(name)
+        r = run("reconstruct", source, "-o", out, "--max-sweeps", 30, *options)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return out
+
+
+class ThreeWays(Temp):
+    def test_case_vtu_and_fraction_file_are_one_problem(self):
+        converted = self.path("case.vtr")
+        self.assertEqual(run("convert", CASE, "-o", converted).returncode, 0)
+        from_vtu = self.path("vtu.vtr")
+        r = run("convert", VTU, "-o", from_vtu)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        case_nodes, case_arrays = read_vtr(converted)
+        vtu_nodes, vtu_arrays = read_vtr(from_vtu)
+        for a, b in zip(case_nodes, vtu_nodes):
+            numpy.testing.assert_allclose(a, b, rtol=0, atol=1e-12)
+        self.assertEqual(len(case_nodes[0]), 21)
+        self.assertEqual(len(case_nodes[2]), 1)  # 2D: one z point
+        # The case's phases are water and air; foamToVTK wrote alpha.water only.
+        numpy.testing.assert_allclose(case_arrays["vf_water"], vtu_arrays["vf_water"], rtol=0, atol=1e-12)
+        numpy.testing.assert_allclose(case_arrays["vf_air"], vtu_arrays["vf_not_water"], rtol=0, atol=1e-12)
+        # The water fraction is the solver's own, cell by cell (grid order is the blockMesh order).
+        numpy.testing.assert_allclose(case_arrays["vf_water"], numpy.clip(foam_scalars(os.path.join(CASE, "0.05", "alpha.water")), 0, 1), rtol=0, atol=1e-12)
+        # The case directory carries its time's other fields.
+        for field in ("p_rgh", "U_x", "U_y", "U_z"):
+            self.assertIn(field, case_arrays)
+
+        case_mesh = self.reconstruct(CASE, "case.vtp")
+        file_mesh = self.reconstruct(converted, "file.vtp")
+        with open(case_mesh, "rb") as a, open(file_mesh, "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        vtu_mesh = self.reconstruct(VTU, "vtu.vtp")
+        case_points, case_polys, case_offsets, case_cells = read_mesh(case_mesh)
+        vtu_points, vtu_polys, vtu_offsets, vtu_cells = read_mesh(vtu_mesh)
+        self.assertGreater(len(case_points), 10)
+        self.assertTrue(numpy.array_equal(case_points, vtu_points))  # bit for bit
+        self.assertTrue(numpy.array_equal(case_polys, vtu_polys))
+        self.assertTrue(numpy.array_equal(case_offsets, vtu_offsets))
+        self.assertTrue(numpy.array_equal(case_cells["front_material"], vtu_cells["front_material"]))
+
+    def test_decomposed_copy_reads_the_same(self):
+        whole, parts = info(CASE), info(DECOMPOSED)
+        self.assertEqual(parts["openfoam"]["processors"], 2)
+        self.assertEqual(whole["openfoam"]["processors"], 0)
+        for key in ("cells", "bounds", "materials", "mixed_cells", "fields"):
+            self.assertEqual(whole[key], parts[key], key)
+        a = self.reconstruct(CASE, "whole.vtp")
+        b = self.reconstruct(DECOMPOSED, "parts.vtp")
+        with open(a, "rb") as fa, open(b, "rb") as fb:
+            self.assertEqual(fa.read(), fb.read())
+
+
+class Info(Temp):
+    def test_cleanup_report_matches_the_solver_values(self):
+        alpha = foam_scalars(os.path.join(CASE, "0.05", "alpha.water"))
+        outside = numpy.maximum(alpha - 1, -alpha)
+        report = info(CASE)["openfoam"]
+        self.assertEqual(report["time"], "0.05")
+        # Two phases, the second derived: a cell changes exactly when its alpha is outside [0, 1].
+        self.assertEqual(report["cleanup"]["changed_cells"], int(numpy.sum(outside > 0)))
+        self.assertAlmostEqual(report["cleanup"]["max_outside"], max(0.0, float(outside.max())), delta=1e-15)
+        r = run("info", CASE)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("time 0.05", r.stdout)
+        self.assertIn("solver-tolerance cleanup: %d of 400 cells changed" % report["cleanup"]["changed_cells"], r.stdout)
+
+    def test_time_option(self):
+        early, late = info(CASE, "--time", "0.025"), info(CASE)
+        self.assertEqual(early["openfoam"]["time"], "0.025")
+        self.assertNotEqual(early["materials"], late["materials"])  # the water has moved
+        self.assertEqual(info(CASE, "--time", "0.0250")["materials"], early["materials"])
+        line = self.expect_input_error(run("info", CASE, "--time", "0.3"), CASE)
+        self.assertIn("0, 0.025, 0.05", line)
+        r = run("info", VTU, "--time", "0.05")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("OpenFOAM case directories only", r.stderr)
+        for command in ("score", "seed", "compare", "render", "reconstruct"):
+            self.assertIn("--time", run(command, "--help").stdout, command)
+
+    def test_fields_reach_the_mesh(self):
+        mesh = self.reconstruct(CASE, "fields.vtp", "--fields", "p_rgh,U_x")
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(mesh)
+        reader.Update()
+        points = reader.GetOutput().GetPointData()
+        self.assertIsNotNone(points.GetArray("p_rgh"))
+        self.assertIsNotNone(points.GetArray("U_x"))
+
+
+class Encodings(Temp):
+    def write_vtu(self, name, mode, compressed):
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(VTU)
+        reader.Update()
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetInputData(reader.GetOutput())
+        writer.SetFileName(self.path(name))
+        {"ascii": writer.SetDataModeToAscii, "binary": writer.SetDataModeToBinary,
+         "appended": writer.SetDataModeToAppended, "appended_base64": writer.SetDataModeToAppended}[mode]()
+        writer.SetEncodeAppendedData(mode == "appended_base64")
+        if compressed:
+            writer.SetCompressorTypeToZLib()
+        else:
+            writer.SetCompressorTypeToNone()
+        self.assertEqual(writer.Write(), 1)
+        return self.path(name)
+
+    def test_every_encoding_reads_the_same(self):
+        expected = info(VTU)
+        self.assertEqual(expected["dimension"], 2)
+        self.assertEqual([m["name"] for m in expected["materials"]], ["water", "not_water"])
+        for mode in ("ascii", "binary", "appended", "appended_base64"):
+            for compressed in (False, True):
+                path = self.write_vtu("%s_%d.vtu" % (mode, compressed), mode, compressed)
+                self.assertEqual(info(path), expected, path)
+
+    def test_off_lattice_and_truncated_vtu_fail_in_one_line(self):
+        with open(VTU) as f:
+            text = f.read()
+        # Move the first cell's far corner: that cell is no longer a box.
+        moved = text.replace("0.0292 0.0292 0 0.0584 0.0292 0", "0.0301 0.0292 0 0.0584 0.0292 0", 1)
+        self.assertNotEqual(moved, text)
+        bad = self.path("moved.vtu")
+        with open(bad, "w") as f:
+            f.write(moved)
+        line = self.expect_input_error(run("reconstruct", bad, "-o", self.path("m.vtp")), bad + ": cell 0 ")
+        self.assertIn("rectilinear lattice", line)
+        cut = self.path("cut.vtu")
+        with open(cut, "w") as f:
+            f.write(text[: len(text) * 2 // 3])
+        self.expect_input_error(run("reconstruct", cut, "-o", self.path("c.vtp")), cut)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["cut.vtu", "moved.vtu"])
+
+
+class BadCases(Temp):
+    def test_truncated_and_malformed_files_fail_in_one_line(self):
+        for relative, cut in (("constant/polyMesh/points", 0.5), ("constant/polyMesh/faces", 0.7),
+                              ("constant/polyMesh/owner", 0.3), ("0.05/alpha.water", 0.6),
+                              ("0.05/p_rgh", 0.5)):
+            copy = self.path("case")
+            shutil.rmtree(copy, ignore_errors=True)
+            shutil.copytree(CASE, copy, ignore=shutil.ignore_patterns("VTK"))
+            target = os.path.join(copy, relative)
+            with open(target, "rb") as f:
+                data = f.read()
+            with open(target, "wb") as f:
+                f.write(data[: int(len(data) * cut)])
+            out = self.path("out.vtp")
+            self.expect_input_error(run("reconstruct", copy, "-o", out), target)
+            self.assertFalse(os.path.exists(out), relative)
+        copy = self.path("case")
+        with open(os.path.join(copy, "0.05", "alpha.water"), "w") as f:
+            f.write("FoamFile { format ascii; class volScalarField; }\ninternalField nonuniform List<scalar> 400 (oops);\n")
+        self.expect_input_error(run("info", copy), os.path.join(copy, "0.05", "alpha.water"))
+        self.expect_input_error(run("info", self.dir), self.dir)
+
+
+if __name__ == "__main__":
+    VAMIR = os.path.abspath(sys.argv.pop(1))
+    unittest.main()
