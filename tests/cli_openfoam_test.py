@@ -200,13 +200,38 @@ class Encodings(Temp):
         return self.path(name)
 
     def test_every_encoding_reads_the_same(self):
-        expected = info(VTU)
-        self.assertEqual(expected["dimension"], 2)
-        self.assertEqual([m["name"] for m in expected["materials"]], ["water", "not_water"])
+        original = info(VTU)
+        self.assertEqual(original["dimension"], 2)
+        self.assertEqual([m["name"] for m in original["materials"]], ["water", "not_water"])
+        # VTK keeps foamToVTK's Float32 values: written back they are the float32 numbers, which
+        # the 6 printed digits of the original only approximate.
+        expected = info(self.write_vtu("reference.vtu", "ascii", False))
+        self.assertEqual(expected["cells"], original["cells"])
+        for a, b in zip(expected["materials"], original["materials"]):
+            self.assertEqual(a["name"], b["name"])
+            self.assertAlmostEqual(a["volume"], b["volume"], delta=1e-7)
         for mode in ("ascii", "binary", "appended", "appended_base64"):
             for compressed in (False, True):
                 path = self.write_vtu("%s_%d.vtu" % (mode, compressed), mode, compressed)
                 self.assertEqual(info(path), expected, path)
+
+    def test_legacy_unstructured_grids_read_the_same(self):
+        # Legacy ASCII prints float32 values in as few digits as foamToVTK did; BINARY keeps them.
+        expected = {False: info(VTU), True: info(self.write_vtu("reference.vtu", "ascii", False))}
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(VTU)
+        reader.Update()
+        for version in (42, 51):  # CELLS as counts and ids; OFFSETS and CONNECTIVITY arrays
+            for binary in (False, True):
+                writer = vtk.vtkUnstructuredGridWriter()
+                writer.SetInputData(reader.GetOutput())
+                path = self.path("legacy_%d_%d.vtk" % (version, binary))
+                writer.SetFileName(path)
+                writer.SetFileVersion(version)
+                if binary:
+                    writer.SetFileTypeToBinary()
+                self.assertEqual(writer.Write(), 1)
+                self.assertEqual(info(path), expected[binary], path)
 
     def test_off_lattice_and_truncated_vtu_fail_in_one_line(self):
         with open(VTU) as f:

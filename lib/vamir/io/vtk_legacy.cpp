@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "vamir/error.h"
+#include "vamir/io/detail/vtk_unstructured.h"
 
 namespace vamir::inline io::detail {
 namespace {
@@ -105,6 +106,7 @@ class LegacyReader {
         fail("unexpected '" + section + "' where CELL_DATA or POINT_DATA was expected");
       }
     }
+    if (!order_.empty()) to_grid_order(data.arrays, order_);
     return data;
   }
 
@@ -407,9 +409,10 @@ class LegacyReader {
     const std::string_view written = token("the dataset type");
     const std::string kind = lower(written);
     const bool rectilinear = kind == "rectilinear_grid";
+    if (kind == "unstructured_grid") return unstructured();
     if (!rectilinear && kind != "structured_points")
       fail("the dataset is " + std::string(written) +
-           "; vamir reads STRUCTURED_POINTS or RECTILINEAR_GRID");
+           "; vamir reads STRUCTURED_POINTS, RECTILINEAR_GRID or UNSTRUCTURED_GRID");
     std::optional<std::array<std::int64_t, 3>> points;
     Vec3 origin{0, 0, 0}, spacing{1, 1, 1};
     std::array<std::vector<double>, 3> coords;
@@ -458,11 +461,104 @@ class LegacyReader {
     return grid_from_points(std::move(coords), source_);
   }
 
+  // `count` integer values of type `t` (point ids, offsets, cell types) after their header line.
+  std::vector<std::int64_t> labels(const LegacyType& t, std::int64_t count, const char* what) {
+    if (t.string) fail(std::string(what) + " has type string");
+    start_data();
+    if (count < 0 || count > available(t))
+      fail(std::string(what) + " declares more values than the file holds");
+    std::vector<double> read(static_cast<std::size_t>(count));
+    values(t, count, read.data(), what);
+    std::vector<std::int64_t> out(read.size());
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      if (!(std::abs(read[i]) < 9e15) || read[i] != std::floor(read[i]))
+        fail(std::string(what) + " value " + std::to_string(i) + " is not an integer");
+      out[i] = std::int64_t(read[i]);
+    }
+    return out;
+  }
+
+  // CELLS in the classic form (each cell's point count, then its ids) or the form of file
+  // version 5.1 (an OFFSETS array of cells + 1 entries, then a CONNECTIVITY array).
+  void cells(VtkCells& cells) {
+    const std::int64_t first = integer("the CELLS count"), second = integer("the CELLS size");
+    // Peek only: the classic form's binary data starts on the next line and may begin with bytes
+    // that look like blanks.
+    const std::size_t header_end = pos_;
+    skip_space();
+    const bool offsets_form = lower(in_.substr(pos_, 7)) == "offsets";
+    pos_ = header_end;
+    if (offsets_form) {
+      token("OFFSETS");
+      cells.offsets = labels(type("OFFSETS"), first, "OFFSETS");
+      expect("CONNECTIVITY");
+      cells.connectivity = labels(type("CONNECTIVITY"), second, "CONNECTIVITY");
+      if (cells.offsets.empty()) fail("OFFSETS is empty");
+      return;
+    }
+    const std::vector<std::int64_t> packed = labels({VtkScalar::int32}, second, "CELLS");
+    cells.offsets = {0};
+    for (std::size_t i = 0; std::int64_t(cells.offsets.size()) <= first; ++i) {
+      if (i >= packed.size() || packed[i] < 0 || packed[i] > std::int64_t(packed.size() - i - 1))
+        fail("CELLS lists fewer than its " + std::to_string(first) + " cells");
+      cells.connectivity.insert(cells.connectivity.end(), packed.begin() + std::ptrdiff_t(i + 1),
+                                packed.begin() + std::ptrdiff_t(i + 1 + std::size_t(packed[i])));
+      i += std::size_t(packed[i]);
+      cells.offsets.push_back(std::int64_t(cells.connectivity.size()));
+    }
+  }
+
+  // DATASET UNSTRUCTURED_GRID (VTK File Formats, "Unstructured Grid"): POINTS, CELLS and
+  // CELL_TYPES, mapped onto a lattice (vtk_unstructured.h); the cell arrays follow in file order.
+  Grid unstructured() {
+    VtkCells read;
+    bool have_points = false, have_cells = false;
+    while (!at_end()) {
+      const std::size_t start = pos_;
+      const std::string key = keyword("a dataset keyword");
+      if (key == "cell_data" || key == "point_data") {
+        pos_ = start;
+        break;
+      }
+      if (key == "points") {
+        const std::int64_t n = integer("the POINTS count");
+        const LegacyType t = type("POINTS");
+        start_data();
+        if (t.string || n < 0 || n > available(t) / 3)
+          fail("POINTS declares more values than the file holds");
+        std::vector<double> xyz(static_cast<std::size_t>(3 * n));
+        values(t, 3 * n, xyz.data(), "POINTS");
+        for (std::size_t p = 0; p < std::size_t(n); ++p)
+          read.points.push_back({xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]});
+        max_points_ = n;
+        have_points = true;
+      } else if (key == "cells") {
+        cells(read);
+        have_cells = true;
+      } else if (key == "cell_types") {
+        const std::int64_t n = integer("the CELL_TYPES count");
+        for (const std::int64_t t : labels({VtkScalar::int32}, n, "CELL_TYPES"))
+          read.types.push_back(int(t));
+      } else if (key == "field") {
+        field(-1, nullptr);
+      } else {
+        fail("unexpected '" + key + "' in the UNSTRUCTURED_GRID section");
+      }
+    }
+    if (!have_points || !have_cells || read.types.empty())
+      fail("the UNSTRUCTURED_GRID lacks POINTS, CELLS or CELL_TYPES");
+    check_cells(read, source_);
+    LatticeCells lattice = lattice_cells({read}, source_);
+    order_ = std::move(lattice.order);
+    return std::move(lattice.grid);
+  }
+
   std::string_view in_;
   const std::string& source_;
   std::size_t pos_ = 0;
   bool binary_ = false;
   std::int64_t max_points_ = 0;
+  std::vector<CellIndex> order_;  ///< unstructured grids: the grid cell of each file cell
 };
 
 class LegacyWriter {

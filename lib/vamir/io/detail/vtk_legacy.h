@@ -1,5 +1,6 @@
 #pragma once
-// VTK legacy files (.vtk) holding STRUCTURED_POINTS or RECTILINEAR_GRID with cell data.
+// VTK legacy files (.vtk) holding STRUCTURED_POINTS or RECTILINEAR_GRID with cell data, or (read
+// only) an UNSTRUCTURED_GRID on a lattice (vtk_unstructured.h).
 #include <ostream>
 #include <string>
 #include <string_view>
