@@ -37,7 +37,8 @@ void add_convert_command(CLI::App& app) {
                   "Fraction file (.vtk, .vti, .vtr, .vtu, .npy, .vdb) or OpenFOAM case directory")
       ->required();
   add_input_options(cmd, args->input_options);
-  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti, .vtr, .npy, .vdb)")
+  cmd->add_option("-o,--output", args->output,
+                  "Output fraction file (.vtk, .vti, .vtr, .npy, .vdb)")
       ->required();
   std::vector<std::string> formats;
   for (const auto name : format_names()) formats.emplace_back(name);

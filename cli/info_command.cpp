@@ -35,10 +35,10 @@ void print_case(const ProblemRead& read) {
   const CleanupReport& c = *read.cleanup;
   std::cout << "  OpenFOAM case: time " << read.time;
   if (read.processors > 0) std::cout << ", " << read.processors << " processors";
-  std::cout << std::setprecision(3) << "\n  solver-tolerance cleanup: " << c.changed_cells
-            << " of " << c.cells << " cells changed, by at most " << c.max_change
-            << " (fractions up to " << c.max_outside << " outside [0, 1], sums up to "
-            << c.max_sum_deviation << " off 1)\n";
+  std::cout << std::setprecision(3) << "\n  solver-tolerance cleanup: " << c.changed_cells << " of "
+            << c.cells << " cells changed, by at most " << c.max_change << " (fractions up to "
+            << c.max_outside << " outside [0, 1], sums up to " << c.max_sum_deviation
+            << " off 1)\n";
 }
 
 nlohmann::json info_json(const Problem& problem, const ProblemSummary& s) {

@@ -79,9 +79,9 @@ BoxLattice box_lattice(const std::vector<std::vector<Box>>& boxes, double relati
     total += std::int64_t(part.size());
   }
   if (total == 0)
-    throw InputError((source.part_names.empty() ? std::string("the input")
-                                                : source.part_names.front()) +
-                     ": the mesh has no cells");
+    throw InputError(
+        (source.part_names.empty() ? std::string("the input") : source.part_names.front()) +
+        ": the mesh has no cells");
   BoxLattice lattice;
   lattice.tolerance = relative_tolerance * smallest;
 

@@ -53,7 +53,8 @@ ProblemRead read_problem_with_report(const std::string& path, const ReadOptions&
     throw UsageError("--spacing and --origin apply to .npy inputs only; " + path +
                      " is a case directory, whose mesh carries its grid");
   if (!is_case_directory(path))
-    throw InputError(path + ": a directory that is not an OpenFOAM case (no constant/polyMesh/"
+    throw InputError(path +
+                     ": a directory that is not an OpenFOAM case (no constant/polyMesh/"
                      "faces, nor processor0/constant/polyMesh/faces)");
   return read_case_directory(path, options);
 }

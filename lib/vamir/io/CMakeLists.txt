@@ -5,6 +5,7 @@ add_library(vamir_io STATIC
   npy_io.cpp
   vtk_dataset.cpp
   vtk_legacy.cpp
+  vtk_legacy_writer.cpp
   vtk_unstructured.cpp
   vtk_xml.cpp
   xml.cpp

@@ -147,10 +147,10 @@ Problem problem_from(VtkCellData data, const std::string& source) {
     std::vector<const double*> columns;
     for (const std::size_t i : chosen) {
       const std::string& name = data.arrays[i].name;
-      p.materials.push_back(materials.rule == MaterialRule::prefixed_arrays ? name.substr(material_prefix.size())
-                            : materials.rule == MaterialRule::openfoam_alphas
-                                ? name.substr(openfoam_prefix.size())
-                                : name);
+      p.materials.push_back(
+          materials.rule == MaterialRule::prefixed_arrays   ? name.substr(material_prefix.size())
+          : materials.rule == MaterialRule::openfoam_alphas ? name.substr(openfoam_prefix.size())
+                                                            : name);
       columns.push_back(data.arrays[i].values.data());
     }
     // interFoam writes the first phase's alpha only; the second phase is the rest of the cell.

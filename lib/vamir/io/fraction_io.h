@@ -69,12 +69,12 @@ struct WriteOptions {
 };
 
 /// Reads a fraction file. The format is recognized from the content (a legacy header
-/// `# vtk DataFile Version` or an XML `<VTKFile type="ImageData|RectilinearGrid|UnstructuredGrid">`), whatever
-/// the extension. The problem is validated (vamir::validate) before it is returned.
+/// `# vtk DataFile Version` or an XML `<VTKFile type="...">` of ImageData, RectilinearGrid or
+/// UnstructuredGrid), whatever the extension. The problem is validated (vamir::validate).
 /// \throw InputError, with a one-line message starting with `path`, when the file cannot be read,
 /// is malformed or truncated, declares sizes beyond limits.h or beyond the file's length, breaks a
-/// fraction rule (the message then names the cell), or is an unstructured grid off a lattice (the
-/// message names the first cell that breaks it).
+/// fraction rule (the message then names the cell), or is an unstructured grid off a lattice
+/// (the message names the first cell that breaks it).
 Problem read_fractions(const std::string& path);
 
 /// Writes `problem` to `path` through write_atomically, in options.format (automatic: by the

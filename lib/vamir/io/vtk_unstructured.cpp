@@ -37,8 +37,9 @@ Box cell_box(const VtkCells& cells, std::int64_t c, int dimension, const std::st
   const auto end = std::size_t(cells.offsets[std::size_t(c) + 1]);
   const std::size_t corners = dimension == 3 ? 8 : 4;
   if (end - begin != corners)
-    reject(part, c, "has " + std::to_string(end - begin) + " points, not the " +
-                        std::to_string(corners) + " of its cell type");
+    reject(part, c,
+           "has " + std::to_string(end - begin) + " points, not the " + std::to_string(corners) +
+               " of its cell type");
   constexpr double inf = std::numeric_limits<double>::infinity();
   Box box{{inf, inf, inf}, {-inf, -inf, -inf}};
   for (std::size_t i = begin; i < end; ++i)
@@ -60,9 +61,10 @@ Box cell_box(const VtkCells& cells, std::int64_t c, int dimension, const std::st
       if (std::abs(p[a] - box.hi[a]) <= tol)
         corner |= 1 << a;
       else if (!(std::abs(p[a] - box.lo[a]) <= tol))
-        reject(part, c, "has point " + std::to_string(cells.connectivity[i]) +
-                            " off the corners of its bounding box (the cell is not an "
-                            "axis-aligned box)");
+        reject(part, c,
+               "has point " + std::to_string(cells.connectivity[i]) +
+                   " off the corners of its bounding box (the cell is not an "
+                   "axis-aligned box)");
     }
     if (seen & (1u << corner)) reject(part, c, "has two points at one corner of its bounding box");
     seen |= 1u << corner;
@@ -115,8 +117,8 @@ VtkCells read_piece(const XmlElement& piece, const XmlArrays& x, bool first,
   const std::int64_t points = x.numbers<std::int64_t>(piece, "NumberOfPoints", 1)[0];
   const std::int64_t count = x.numbers<std::int64_t>(piece, "NumberOfCells", 1)[0];
   if (count < 0 || count > max_cells || points < 0 || points > max_dense_values / 3)
-    x.fail("the piece declares " + std::to_string(count) + " cells and " +
-           std::to_string(points) + " points, beyond what vamir reads");
+    x.fail("the piece declares " + std::to_string(count) + " cells and " + std::to_string(points) +
+           " points, beyond what vamir reads");
   VtkCells cells;
   const auto xyz = x.data_array(only_child(only_child(piece, "Points", x), "DataArray", x), points);
   if (!xyz || xyz->components != 3) x.fail("the Points are not a numeric array of 3 components");
@@ -160,7 +162,8 @@ void check_cells(const VtkCells& cells, const std::string& source) {
   if (std::int64_t(cells.offsets.size()) != n + 1 || cells.offsets.front() != 0)
     throw InputError(source + ": the cell offsets do not describe " + std::to_string(n) + " cells");
   for (std::int64_t c = 0; c < n; ++c) {
-    const std::int64_t begin = cells.offsets[std::size_t(c)], end = cells.offsets[std::size_t(c) + 1];
+    const std::int64_t begin = cells.offsets[std::size_t(c)],
+                       end = cells.offsets[std::size_t(c) + 1];
     if (end < begin || end > std::int64_t(cells.connectivity.size()))
       throw InputError(source + ": cell " + std::to_string(c) + " has offsets " +
                        std::to_string(begin) + " to " + std::to_string(end) + " outside the " +
@@ -192,7 +195,8 @@ LatticeCells lattice_cells(const std::vector<VtkCells>& pieces, const std::strin
   const bool one_thick = dimension == 3 && lattice.nodes[2].size() == 2;
   LatticeCells result;
   result.grid = make_grid(one_thick ? 2 : dimension, std::move(lattice.nodes), source);
-  for (const auto& part : lattice.cells) result.order.insert(result.order.end(), part.begin(), part.end());
+  for (const auto& part : lattice.cells)
+    result.order.insert(result.order.end(), part.begin(), part.end());
   return result;
 }
 
@@ -223,4 +227,4 @@ VtkCellData read_unstructured_xml(const XmlElement& root, const XmlArrays& x) {
   return data;
 }
 
-}  // namespace vamir::io::detail
+}  // namespace vamir::inline io::detail

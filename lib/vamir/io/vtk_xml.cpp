@@ -108,7 +108,6 @@ class XmlReader : public XmlArrays {
     }
     return grid_from_points(std::move(nodes), source_);
   }
-
 };
 
 std::string escape_attribute(std::string_view s) {

@@ -119,8 +119,8 @@ std::optional<VtkCellArray> XmlArrays::data_array(const XmlElement& e, std::int6
   if (e.attribute("NumberOfComponents"))
     components = numbers<std::int64_t>(e, "NumberOfComponents", 1)[0];
   if (e.attribute("NumberOfTuples") && numbers<std::int64_t>(e, "NumberOfTuples", 1)[0] != tuples)
-    fail("array '" + a.name + "' has NumberOfTuples " + attribute(e, "NumberOfTuples") +
-         " where " + std::to_string(tuples) + " are needed");
+    fail("array '" + a.name + "' has NumberOfTuples " + attribute(e, "NumberOfTuples") + " where " +
+         std::to_string(tuples) + " are needed");
   const std::string format = attribute(e, "format");
   std::int64_t available = 0;
   std::optional<BinaryStream> stream;
@@ -137,8 +137,7 @@ std::optional<VtkCellArray> XmlArrays::data_array(const XmlElement& e, std::int6
     const auto offset = numbers<std::int64_t>(e, "offset", 1)[0];
     if (offset < 0 || std::size_t(offset) > settings_.appended.size())
       fail("array '" + a.name + "' has offset " + std::to_string(offset) +
-           " beyond the appended data of " + std::to_string(settings_.appended.size()) +
-           " bytes");
+           " beyond the appended data of " + std::to_string(settings_.appended.size()) + " bytes");
     const std::string_view block = settings_.appended.substr(std::size_t(offset));
     stream = settings_.appended_base64 ? BinaryStream::base64(block) : BinaryStream::raw(block);
   } else {
@@ -201,7 +200,7 @@ std::uint64_t XmlArrays::header_word(BinaryStream& s, const std::string& array) 
 }
 
 void XmlArrays::decode_into(BinaryStream& s, VtkScalar type, std::size_t first, std::size_t count,
-                 VtkCellArray& a) const {
+                            VtkCellArray& a) const {
   std::vector<std::uint8_t> slice;
   const std::size_t size = std::size_t(size_of(type));
   const std::size_t per_slice = std::max<std::size_t>(1, slice_bytes / size);
@@ -227,7 +226,7 @@ void XmlArrays::binary_values(BinaryStream& s, VtkScalar type, VtkCellArray& a) 
 // True when `blocks` blocks of `block_size` bytes, the last of `last`, hold exactly `needed`
 // bytes of whole elements; written with divisions so that hostile sizes cannot overflow.
 bool XmlArrays::describes(std::uint64_t blocks, std::uint64_t block_size, std::uint64_t last,
-                      std::size_t element, std::uint64_t needed) {
+                          std::size_t element, std::uint64_t needed) {
   if (blocks == 0) return needed == 0;
   if (block_size == 0 || block_size % element != 0 || last > block_size || last % element != 0)
     return false;
@@ -269,4 +268,4 @@ void XmlArrays::compressed_values(BinaryStream& s, VtkScalar type, VtkCellArray&
   }
 }
 
-}  // namespace vamir::io::detail
+}  // namespace vamir::inline io::detail

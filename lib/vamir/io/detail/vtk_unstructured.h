@@ -22,7 +22,8 @@ namespace vamir::inline io::detail {
 /// The cells of one piece of an unstructured grid as read.
 struct VtkCells {
   std::vector<Vec3> points;
-  std::vector<std::int64_t> offsets;  ///< cells + 1 entries: cell c's ids are [offsets[c], offsets[c+1])
+  std::vector<std::int64_t>
+      offsets;  ///< cells + 1 entries: cell c's ids are [offsets[c], offsets[c+1])
   std::vector<std::int64_t> connectivity;  ///< point ids
   std::vector<int> types;                  ///< one VTK cell type per cell
 };
@@ -49,4 +50,4 @@ void to_grid_order(std::vector<VtkCellArray>& arrays, const std::vector<CellInde
 /// \throw InputError naming the file and what is malformed, missing, truncated or off-lattice.
 VtkCellData read_unstructured_xml(const XmlElement& root, const XmlArrays& arrays);
 
-}  // namespace vamir::io::detail
+}  // namespace vamir::inline io::detail

@@ -13,9 +13,10 @@ namespace vamir::inline io::detail {
 bool is_vtk_xml(std::string_view bytes);
 
 /// Reads the grid and every numeric CellData array of a single-piece ImageData or
-/// RectilinearGrid, or of an UnstructuredGrid on a lattice (cells in grid order): ascii, inline base64 binary, appended raw or base64 data; UInt32 or UInt64
-/// headers; either byte order; uncompressed or vtkZLibDataCompressor. String arrays, point data
-/// and dataset field data are ignored.
+/// RectilinearGrid, or of an UnstructuredGrid on a lattice (cells in grid order): ascii, inline
+/// base64 binary, appended raw or base64 data; UInt32 or UInt64 headers; either byte order;
+/// uncompressed or vtkZLibDataCompressor. String arrays, point data and dataset field data are
+/// ignored.
 /// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.
 VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source);
 

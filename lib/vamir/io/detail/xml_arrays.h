@@ -4,10 +4,10 @@
 // header type, compressor, AppendedData) and each array's values in every encoding.
 #include <charconv>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-#include <optional>
 
 #include "vamir/io/detail/vtk_dataset.h"
 #include "vamir/io/detail/xml.h"
@@ -89,4 +89,4 @@ class XmlArrays {
   FileSettings settings_;
 };
 
-}  // namespace vamir::io::detail
+}  // namespace vamir::inline io::detail
