@@ -233,6 +233,48 @@ class Encodings(Temp):
                 self.assertEqual(writer.Write(), 1)
                 self.assertEqual(info(path), expected[binary], path)
 
+    def test_pieces_read_as_one_grid(self):
+        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader.SetFileName(VTU)
+        reader.Update()
+        pieces = []
+        for first, last in ((0, 150), (150, 400)):
+            ids = vtk.vtkIdList()
+            for c in range(first, last):
+                ids.InsertNextId(c)
+            extract = vtk.vtkExtractCells()
+            extract.SetInputData(reader.GetOutput())
+            extract.SetCellList(ids)
+            writer = vtk.vtkXMLUnstructuredGridWriter()
+            writer.SetInputConnection(extract.GetOutputPort())
+            writer.SetFileName(self.path("piece.vtu"))
+            writer.SetDataModeToAscii()
+            self.assertEqual(writer.Write(), 1)
+            with open(self.path("piece.vtu")) as f:
+                text = f.read()
+            pieces.append(text[text.index("<Piece"): text.index("</Piece>") + len("</Piece>")])
+        with open(self.path("piece.vtu")) as f:
+            text = f.read()
+        joined = text[: text.index("<Piece")] + "\n".join(pieces) + text[text.index("</Piece>") + len("</Piece>"):]
+        path = self.path("pieces.vtu")
+        with open(path, "w") as f:
+            f.write(joined)
+        got, expected = info(path), info(self.write_vtu("reference.vtu", "ascii", False))
+        self.assertEqual(got.pop("fields"), ["vtkOriginalCellIds"])
+        expected.pop("fields")
+        self.assertEqual(got, expected)
+        # The cells land where they were: the ids vtkExtractCells kept are the grid order.
+        self.assertEqual(run("convert", path, "-o", self.path("pieces.vtr")).returncode, 0)
+        ids = read_vtr(self.path("pieces.vtr"))[1]["vtkOriginalCellIds"]
+        self.assertTrue(numpy.array_equal(ids, numpy.arange(400)))
+        # VTK's writer asked for 3 pieces without a streaming source repeats the whole grid.
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetInputData(reader.GetOutput())
+        writer.SetFileName(self.path("repeated.vtu"))
+        writer.SetNumberOfPieces(3)
+        self.assertEqual(writer.Write(), 1)
+        self.expect_input_error(run("info", self.path("repeated.vtu")), self.path("repeated.vtu") + " piece 1: cell 0 fills")
+
     def test_off_lattice_and_truncated_vtu_fail_in_one_line(self):
         with open(VTU) as f:
             text = f.read()
