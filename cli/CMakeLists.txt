@@ -13,6 +13,7 @@ add_executable(vamir
   report.cpp
   score_command.cpp
   seed_command.cpp
+  series.cpp
   stats_command.cpp
 )
 target_link_libraries(vamir PRIVATE vamir::vamir

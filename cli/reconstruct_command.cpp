@@ -1,7 +1,8 @@
 // `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
 //  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
 //  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
-//  OUT.vdb]`: the facade's reconstruct (api/reconstruct.h) and its output files.
+//  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`: the facade's reconstruct
+//  (api/reconstruct.h) and its output files, once or per time (series.h).
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "output_paths.h"
 #include "progress.h"
 #include "report.h"
+#include "series.h"
 #include "vamir/analysis/split_regions.h"
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
@@ -58,7 +60,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
+void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   check_outputs(args);
   const StrategyRegistry registry = default_registry({.save_levelsets = args.save_levelsets});
   ReconstructOptions options = evolution_options(args.evolution, cmd);
@@ -105,6 +107,18 @@ void run_reconstruct(ReconstructArguments& args, const CLI::App& cmd) {
   std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
             << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
             << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+}
+
+/// One reconstruction, or one per time of a series (series.h).
+void run_reconstruct(const ReconstructArguments& args, const CLI::App& cmd) {
+  if (!is_series(args.input_options)) return reconstruct_one(args, cmd);
+  run_series(args.input, args.input_options, {"", args.output, args.report, args.trace},
+             [&](const SeriesStep& step) {
+               ReconstructArguments one = args;
+               one.input_options.time = step.time;
+               one.output = step.output, one.report = step.report, one.trace = step.trace;
+               reconstruct_one(one, cmd);
+             });
 }
 
 }  // namespace

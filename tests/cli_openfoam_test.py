@@ -293,6 +293,52 @@ class Encodings(Temp):
         self.assertEqual(sorted(os.listdir(self.dir)), ["cut.vtu", "moved.vtu"])
 
 
+class Series(Temp):
+    def collection(self, path):
+        """(time, file) of each DataSet of a .pvd, each file opened with VTK's reader."""
+        import xml.etree.ElementTree as ElementTree
+        root = ElementTree.parse(path).getroot()
+        self.assertEqual(root.get("type"), "Collection")
+        steps = []
+        for dataset in root.find("Collection").findall("DataSet"):
+            file = os.path.join(os.path.dirname(path), dataset.get("file"))
+            self.assertGreater(len(read_mesh(file)[0]), 0)
+            steps.append((float(dataset.get("timestep")), file))
+        return steps
+
+    def test_every_time_and_a_collection(self):
+        r = run("reconstruct", CASE, "--time", "all", "-o", self.path("dam_{time}.vtp"), "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        steps = self.collection(self.path("dam.pvd"))
+        self.assertEqual([t for t, _ in steps], [0.0, 0.025, 0.05])
+        single = self.reconstruct(CASE, "single.vtp", "--time", "0.025")
+        with open(single, "rb") as a, open(steps[1][1], "rb") as b:
+            self.assertEqual(a.read(), b.read())
+        r = run("reconstruct", DECOMPOSED, "--time", "0.05,0.025", "-o", self.path("parts-{time}.vtp"), "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual([t for t, _ in self.collection(self.path("parts.pvd"))], [0.05, 0.025])
+        r = run("reconstruct", CASE, "--time", "all", "-o", self.path("flat.vtp"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("{time}", r.stderr)
+        self.assertEqual(run("reconstruct", VTU, "--time", "all", "-o", self.path("v_{time}.vtp")).returncode, 2)
+
+    def test_a_failed_step_names_its_time_and_ends_the_collection(self):
+        copy = self.path("case")
+        shutil.copytree(CASE, copy, ignore=shutil.ignore_patterns("VTK"))
+        alpha = os.path.join(copy, "0.05", "alpha.water")
+        with open(alpha, "rb") as f:
+            data = f.read()
+        with open(alpha, "wb") as f:
+            f.write(data[: len(data) // 2])
+        r = run("reconstruct", copy, "--time", "all", "-o", self.path("dam_{time}.vtp"), "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(len(r.stderr.strip().split("\n")), 1, r.stderr)
+        self.assertEqual(len(r.stdout.strip().split("\n")), 2, r.stdout)  # the finished steps
+        self.assertTrue(r.stderr.startswith("vamir: error: time 0.05: " + alpha), r.stderr)
+        self.assertEqual([t for t, _ in self.collection(self.path("dam.pvd"))], [0.0, 0.025])
+        self.assertFalse(os.path.exists(self.path("dam_0.05.vtp")))
+
+
 class BadCases(Temp):
     def test_truncated_and_malformed_files_fail_in_one_line(self):
         for relative, cut in (("constant/polyMesh/points", 0.5), ("constant/polyMesh/faces", 0.7),

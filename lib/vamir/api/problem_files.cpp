@@ -59,6 +59,28 @@ ProblemRead read_problem_with_report(const std::string& path, const ReadOptions&
   return read_case_directory(path, options);
 }
 
+std::vector<std::string> input_times(const std::string& path, const std::string& spec) {
+  if (spec == "all") {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(path, ec) || !is_case_directory(path))
+      throw UsageError("--time all applies to OpenFOAM case directories only; " + path +
+                       " is not one");
+    std::vector<std::string> times = case_times(path);
+    if (times.empty()) throw InputError(path + ": the case has no time directories");
+    return times;
+  }
+  std::vector<std::string> times;
+  std::size_t start = 0;
+  for (std::size_t comma = spec.find(','); ; comma = spec.find(',', start)) {
+    times.push_back(spec.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (times.back().empty())
+      throw UsageError("--time " + spec + ": an empty time in the list");
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return times;
+}
+
 Problem read_problem(const std::string& path, const ReadOptions& options) {
   return read_problem_with_report(path, options).problem;
 }

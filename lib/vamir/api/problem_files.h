@@ -5,6 +5,7 @@
 // io/fraction_io.h (recognized by their content).
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vamir/io/fraction_io.h"
 #include "vamir/openfoam/cleanup.h"
@@ -45,6 +46,13 @@ struct ProblemRead {
 /// rule where a fraction is wrong); UsageError when an option is given for an input it does not
 /// apply to.
 ProblemRead read_problem_with_report(const std::string& path, const ReadOptions& options = {});
+
+/// The times a time specification names for the input at `path`: "all" for every time directory
+/// of an OpenFOAM case (ordered by value), or times separated by commas ("0.1,0.2"), each read
+/// later as ReadOptions::time; a single time is a list of one.
+/// \throw UsageError when the list has an empty item, or "all" names a file; InputError as
+/// openfoam::case_times when the case has no time directories.
+std::vector<std::string> input_times(const std::string& path, const std::string& spec);
 
 /// read_problem_with_report(path, options).problem.
 Problem read_problem(const std::string& path, const ReadOptions& options = {});

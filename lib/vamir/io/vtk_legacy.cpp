@@ -14,8 +14,6 @@
 namespace vamir::inline io::detail {
 namespace {
 
-constexpr std::string_view legacy_magic = "# vtk DataFile Version";
-
 bool is_space(char c) {
   return c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\f' || c == '\v';
 }

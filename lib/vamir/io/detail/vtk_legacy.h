@@ -9,6 +9,9 @@
 
 namespace vamir::inline io::detail {
 
+/// The start of every legacy file's first line (VTK File Formats, "Simple Legacy Formats").
+inline constexpr std::string_view legacy_magic = "# vtk DataFile Version";
+
 /// True when `bytes` starts with the legacy header line.
 bool is_vtk_legacy(std::string_view bytes);
 
