@@ -71,10 +71,9 @@ std::vector<std::string> input_times(const std::string& path, const std::string&
   }
   std::vector<std::string> times;
   std::size_t start = 0;
-  for (std::size_t comma = spec.find(','); ; comma = spec.find(',', start)) {
+  for (std::size_t comma = spec.find(',');; comma = spec.find(',', start)) {
     times.push_back(spec.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (times.back().empty())
-      throw UsageError("--time " + spec + ": an empty time in the list");
+    if (times.back().empty()) throw UsageError("--time " + spec + ": an empty time in the list");
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
