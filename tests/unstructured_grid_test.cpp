@@ -82,7 +82,7 @@ std::vector<int> shuffled(int n) {
 
 TEST(UnstructuredGrid, GradedHexahedraInAnyOrderMapCellByCell) {
   Mesh m;
-  m.nodes = {{0, 0.1, 0.3, 0.7, 1.5}, {-1, -0.5, 0.25, 1}, {2, 2.01, 2.03}};
+  m.nodes = {{{0, 0.1, 0.3, 0.7, 1.5}, {-1, -0.5, 0.25, 1}, {2, 2.01, 2.03}}};
   m.order = shuffled(4 * 3 * 2);
   const std::string path = write_temp(legacy_file(m), "graded.vtk");
   const Problem p = read_fractions(path);
@@ -96,7 +96,7 @@ TEST(UnstructuredGrid, GradedHexahedraInAnyOrderMapCellByCell) {
 
 TEST(UnstructuredGrid, QuadsMakeA2DProblem) {
   Mesh m;
-  m.nodes = {{0, 1, 2, 4}, {0, 0.5, 1}, {}};
+  m.nodes = {{{0, 1, 2, 4}, {0, 0.5, 1}, {}}};
   m.order = shuffled(6);
   const std::string path = write_temp(legacy_file(m), "quads.vtk");
   const Problem p = read_fractions(path);
@@ -108,7 +108,7 @@ TEST(UnstructuredGrid, QuadsMakeA2DProblem) {
 
 TEST(UnstructuredGrid, CellsOffTheLatticeAreNamed) {
   Mesh m;
-  m.nodes = {{0, 1, 2}, {0, 1, 2}, {0, 1}};
+  m.nodes = {{{0, 1, 2}, {0, 1, 2}, {0, 1}}};
   m.order = {0, 1, 2, 3};
   std::string text = legacy_file(m);
   // One cell written twice, where the last should be.
