@@ -2,6 +2,7 @@ add_executable(vamir
   main.cpp
   compare_command.cpp
   compare_table.cpp
+  convert_command.cpp
   evolution_options.cpp
   generate_command.cpp
   info_command.cpp
@@ -13,6 +14,7 @@ add_executable(vamir
   report.cpp
   score_command.cpp
   seed_command.cpp
+  series.cpp
   stats_command.cpp
 )
 target_link_libraries(vamir PRIVATE vamir::vamir

@@ -9,11 +9,10 @@
 #include <optional>
 
 #include "vamir/error.h"
+#include "vamir/io/detail/vtk_unstructured.h"
 
 namespace vamir::inline io::detail {
 namespace {
-
-constexpr std::string_view legacy_magic = "# vtk DataFile Version";
 
 bool is_space(char c) {
   return c == ' ' || c == '\n' || c == '\r' || c == '\t' || c == '\f' || c == '\v';
@@ -36,22 +35,6 @@ std::string decode_name(std::string_view s) {
       i += 2;
     } else {
       out += s[i];
-    }
-  }
-  return out;
-}
-
-std::string encode_name(std::string_view s) {
-  static constexpr char hex[] = "0123456789ABCDEF";
-  std::string out;
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u <= ' ' || u >= 0x7F || c == '%' || c == '"') {
-      out += '%';
-      out += hex[u >> 4];
-      out += hex[u & 15];
-    } else {
-      out += c;
     }
   }
   return out;
@@ -105,6 +88,7 @@ class LegacyReader {
         fail("unexpected '" + section + "' where CELL_DATA or POINT_DATA was expected");
       }
     }
+    if (!order_.empty()) to_grid_order(data.arrays, order_);
     return data;
   }
 
@@ -407,9 +391,10 @@ class LegacyReader {
     const std::string_view written = token("the dataset type");
     const std::string kind = lower(written);
     const bool rectilinear = kind == "rectilinear_grid";
+    if (kind == "unstructured_grid") return unstructured();
     if (!rectilinear && kind != "structured_points")
       fail("the dataset is " + std::string(written) +
-           "; vamir reads STRUCTURED_POINTS or RECTILINEAR_GRID");
+           "; vamir reads STRUCTURED_POINTS, RECTILINEAR_GRID or UNSTRUCTURED_GRID");
     std::optional<std::array<std::int64_t, 3>> points;
     Vec3 origin{0, 0, 0}, spacing{1, 1, 1};
     std::array<std::vector<double>, 3> coords;
@@ -458,83 +443,104 @@ class LegacyReader {
     return grid_from_points(std::move(coords), source_);
   }
 
+  // `count` integer values of type `t` (point ids, offsets, cell types) after their header line.
+  std::vector<std::int64_t> labels(const LegacyType& t, std::int64_t count, const char* what) {
+    if (t.string) fail(std::string(what) + " has type string");
+    start_data();
+    if (count < 0 || count > available(t))
+      fail(std::string(what) + " declares more values than the file holds");
+    std::vector<double> read(static_cast<std::size_t>(count));
+    values(t, count, read.data(), what);
+    std::vector<std::int64_t> out(read.size());
+    for (std::size_t i = 0; i < read.size(); ++i) {
+      if (!(std::abs(read[i]) < 9e15) || read[i] != std::floor(read[i]))
+        fail(std::string(what) + " value " + std::to_string(i) + " is not an integer");
+      out[i] = std::int64_t(read[i]);
+    }
+    return out;
+  }
+
+  // CELLS in the classic form (each cell's point count, then its ids) or the form of file
+  // version 5.1 (an OFFSETS array of cells + 1 entries, then a CONNECTIVITY array).
+  void cells(VtkCells& cells) {
+    const std::int64_t first = integer("the CELLS count"), second = integer("the CELLS size");
+    // Peek only: the classic form's binary data starts on the next line and may begin with bytes
+    // that look like blanks.
+    const std::size_t header_end = pos_;
+    skip_space();
+    const bool offsets_form = lower(in_.substr(pos_, 7)) == "offsets";
+    pos_ = header_end;
+    if (offsets_form) {
+      token("OFFSETS");
+      cells.offsets = labels(type("OFFSETS"), first, "OFFSETS");
+      expect("CONNECTIVITY");
+      cells.connectivity = labels(type("CONNECTIVITY"), second, "CONNECTIVITY");
+      if (cells.offsets.empty()) fail("OFFSETS is empty");
+      return;
+    }
+    const std::vector<std::int64_t> packed = labels({VtkScalar::int32}, second, "CELLS");
+    cells.offsets = {0};
+    for (std::size_t i = 0; std::int64_t(cells.offsets.size()) <= first; ++i) {
+      if (i >= packed.size() || packed[i] < 0 || packed[i] > std::int64_t(packed.size() - i - 1))
+        fail("CELLS lists fewer than its " + std::to_string(first) + " cells");
+      cells.connectivity.insert(cells.connectivity.end(), packed.begin() + std::ptrdiff_t(i + 1),
+                                packed.begin() + std::ptrdiff_t(i + 1 + std::size_t(packed[i])));
+      i += std::size_t(packed[i]);
+      cells.offsets.push_back(std::int64_t(cells.connectivity.size()));
+    }
+  }
+
+  // DATASET UNSTRUCTURED_GRID (VTK File Formats, "Unstructured Grid"): POINTS, CELLS and
+  // CELL_TYPES, mapped onto a lattice (vtk_unstructured.h); the cell arrays follow in file order.
+  Grid unstructured() {
+    VtkCells read;
+    bool have_points = false, have_cells = false;
+    while (!at_end()) {
+      const std::size_t start = pos_;
+      const std::string key = keyword("a dataset keyword");
+      if (key == "cell_data" || key == "point_data") {
+        pos_ = start;
+        break;
+      }
+      if (key == "points") {
+        const std::int64_t n = integer("the POINTS count");
+        const LegacyType t = type("POINTS");
+        start_data();
+        if (t.string || n < 0 || n > available(t) / 3)
+          fail("POINTS declares more values than the file holds");
+        std::vector<double> xyz(static_cast<std::size_t>(3 * n));
+        values(t, 3 * n, xyz.data(), "POINTS");
+        for (std::size_t p = 0; p < std::size_t(n); ++p)
+          read.points.push_back({xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]});
+        max_points_ = n;
+        have_points = true;
+      } else if (key == "cells") {
+        cells(read);
+        have_cells = true;
+      } else if (key == "cell_types") {
+        const std::int64_t n = integer("the CELL_TYPES count");
+        for (const std::int64_t t : labels({VtkScalar::int32}, n, "CELL_TYPES"))
+          read.types.push_back(int(t));
+      } else if (key == "field") {
+        field(-1, nullptr);
+      } else {
+        fail("unexpected '" + key + "' in the UNSTRUCTURED_GRID section");
+      }
+    }
+    if (!have_points || !have_cells || read.types.empty())
+      fail("the UNSTRUCTURED_GRID lacks POINTS, CELLS or CELL_TYPES");
+    check_cells(read, source_);
+    LatticeCells lattice = lattice_cells({read}, source_);
+    order_ = std::move(lattice.order);
+    return std::move(lattice.grid);
+  }
+
   std::string_view in_;
   const std::string& source_;
   std::size_t pos_ = 0;
   bool binary_ = false;
   std::int64_t max_points_ = 0;
-};
-
-class LegacyWriter {
- public:
-  LegacyWriter(std::ostream& out, LegacyEncoding encoding)
-      : out_(out), binary_(encoding == LegacyEncoding::binary) {}
-
-  void write(const VtkCellDataOut& data) {
-    const Grid& grid = *data.grid;
-    const auto points = point_counts(grid);
-    out_ << legacy_magic << " 4.2\nvamir fractions\n" << (binary_ ? "BINARY" : "ASCII") << "\n";
-    if (grid.is_uniform()) {
-      const Vec3 o = uniform_origin(grid), h = uniform_spacing(grid);
-      out_ << "DATASET STRUCTURED_POINTS\nDIMENSIONS " << points[0] << ' ' << points[1] << ' '
-           << points[2] << "\nORIGIN " << format_double(o.x) << ' ' << format_double(o.y) << ' '
-           << format_double(o.z) << "\nSPACING " << format_double(h.x) << ' ' << format_double(h.y)
-           << ' ' << format_double(h.z) << "\n";
-    } else {
-      out_ << "DATASET RECTILINEAR_GRID\nDIMENSIONS " << points[0] << ' ' << points[1] << ' '
-           << points[2] << "\n";
-      const char* names[] = {"X_COORDINATES", "Y_COORDINATES", "Z_COORDINATES"};
-      for (int axis = 0; axis < 3; ++axis) {
-        const auto& x = written_nodes(grid, axis);
-        out_ << names[axis] << ' ' << x.size() << " double\n";
-        for (const double v : x) value(v);
-        end_values();
-      }
-    }
-    const std::int64_t cells = grid.cell_count();
-    out_ << "CELL_DATA " << cells << "\nFIELD FieldData " << data.arrays.size() << "\n";
-    std::vector<double> tuple;
-    for (const auto& a : data.arrays) {
-      out_ << encode_name(a.name) << ' ' << a.components << ' ' << cells << " double\n";
-      tuple.resize(std::size_t(a.components));
-      for (std::int64_t c = 0; c < cells; ++c) {
-        a.tuple(c, tuple.data());
-        for (const double v : tuple) value(v);
-      }
-      end_values();
-      if (!a.component_names.empty()) {
-        out_ << "METADATA\nCOMPONENT_NAMES\n";
-        for (const auto& n : a.component_names) out_ << encode_name(n) << "\n";
-        out_ << "\n";
-      }
-    }
-  }
-
- private:
-  void value(double v) {
-    if (binary_) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &v, 8);
-      char bytes[8];
-      for (int b = 0; b < 8; ++b) bytes[b] = char(bits >> (56 - 8 * b));
-      out_.write(bytes, 8);
-      return;
-    }
-    if (on_line_ > 0) out_ << ' ';
-    out_ << format_double(v);
-    if (++on_line_ == 8) {
-      out_ << '\n';
-      on_line_ = 0;
-    }
-  }
-  void end_values() {
-    if (binary_ || on_line_ != 0) out_ << '\n';
-    on_line_ = 0;
-  }
-
-  std::ostream& out_;
-  bool binary_;
-  int on_line_ = 0;
+  std::vector<CellIndex> order_;  ///< unstructured grids: the grid cell of each file cell
 };
 
 }  // namespace
@@ -545,10 +551,6 @@ bool is_vtk_legacy(std::string_view bytes) {
 
 VtkCellData read_vtk_legacy(std::string_view bytes, const std::string& source) {
   return LegacyReader(bytes, source).read();
-}
-
-void write_vtk_legacy(const VtkCellDataOut& data, LegacyEncoding encoding, std::ostream& out) {
-  LegacyWriter(out, encoding).write(data);
 }
 
 }  // namespace vamir::io::detail

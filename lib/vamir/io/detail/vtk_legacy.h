@@ -1,5 +1,6 @@
 #pragma once
-// VTK legacy files (.vtk) holding STRUCTURED_POINTS or RECTILINEAR_GRID with cell data.
+// VTK legacy files (.vtk) holding STRUCTURED_POINTS or RECTILINEAR_GRID with cell data, or (read
+// only) an UNSTRUCTURED_GRID on a lattice (vtk_unstructured.h).
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -7,6 +8,9 @@
 #include "vamir/io/detail/vtk_dataset.h"
 
 namespace vamir::inline io::detail {
+
+/// The start of every legacy file's first line (VTK File Formats, "Simple Legacy Formats").
+inline constexpr std::string_view legacy_magic = "# vtk DataFile Version";
 
 /// True when `bytes` starts with the legacy header line.
 bool is_vtk_legacy(std::string_view bytes);
