@@ -4,11 +4,14 @@ project(vamir VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static libraries also link into the Python module (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(VAMIR_BUILD_TESTS "Build the test suite and benchmarks" ON)
+option(VAMIR_PYTHON "Build the Python module (python/) when pybind11 is found" ON)
 
 # Debian's FindOpenVDB.cmake lives in lib/<multiarch>/cmake/OpenVDB; TBB's config must be found
 # before it, or OpenVDB's bundled FindTBB clashes.
@@ -34,6 +37,9 @@ add_subdirectory(mesh)
 add_subdirectory(levelset)
 add_subdirectory(lib/vamir/api)
 add_subdirectory(cli)
+if(VAMIR_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VAMIR_BUILD_TESTS)
   enable_testing()

@@ -73,3 +73,11 @@ set_tests_properties(vtk_polydata_readback_test PROPERTIES LABELS vtk SKIP_RETUR
 
 add_subdirectory(openfoam)
 add_subdirectory(bench)
+
+# The Python module's tests (python/tests), in Debian's Python, when the module is built.
+if(TARGET vamir_python)
+  add_test(NAME python_test
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_test PROPERTIES LABELS e2e TIMEOUT 900
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>;VAMIR_CLI=$<TARGET_FILE:vamir>")
+endif()

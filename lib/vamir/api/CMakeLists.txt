@@ -2,6 +2,7 @@
 # the registry of every strategy, and the whole pipeline behind one call. Exported as
 # vamir::vamir, which brings every module along.
 add_library(vamir_api STATIC
+  evolution.cpp
   problem_files.cpp
   result_files.cpp
   reconstruct.cpp

@@ -1,0 +1,198 @@
+// vamir.seed, vamir.reconstruct, vamir.compare, vamir.strategies: the facade's pipeline
+// (api/reconstruct.h, strategy/compare.h) with the CLI's options as keywords, the GIL released
+// and Ctrl-C stopping the run.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "interrupt.h"
+#include "mesh_object.h"
+#include "seed_object.h"
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/api/registry.h"
+#include "vamir/strategy/compare.h"
+#include "vamir/topology/seed_mesh.h"
+
+namespace vamir::python {
+namespace {
+
+// The evolution options of `vamir reconstruct` and `vamir compare` (cli/evolution_options.h):
+// the seed seeds both the Seed's and the strategy's random choices.
+struct RunArguments {
+  int D = SeedOptions{}.subdivisions;
+  std::uint64_t seed = SeedOptions{}.random_seed;
+  std::optional<double> alpha, beta, tau, tolerance;
+  std::optional<int> max_sweeps;
+
+  SeedOptions seed_options() const { return {.subdivisions = D, .random_seed = seed}; }
+  EvolutionParameters parameters() const {
+    return {.alpha = alpha, .beta = beta, .tau = tau, .tolerance = tolerance,
+            .max_sweeps = max_sweeps, .random_seed = seed};
+  }
+};
+
+py::dict seed_statistics(int subdivisions, const SeedStatistics& s) {
+  py::dict d;
+  d["subdivisions"] = subdivisions;
+  d["mixed_cells"] = s.mixed_cells;
+  d["marching_cells"] = s.marching_cells;
+  d["discrete_cells"] = s.discrete_cells;
+  d["potts_sweeps"] = s.potts_sweeps;
+  return d;
+}
+
+py::dict parameter_dict(const ParameterList& parameters) {
+  py::dict d;
+  for (const auto& [name, value] : parameters) d[py::str(name)] = value;
+  return d;
+}
+
+SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_sweeps) {
+  SeedObject object;
+  object.random_seed = seed;
+  py::gil_scoped_release release;
+  object.seed = vamir::seed(problem, {.subdivisions = D, .random_seed = seed,
+                                      .max_sweeps = max_sweeps});
+  return object;
+}
+
+std::shared_ptr<MeshObject> run_reconstruct(std::shared_ptr<Problem> problem,
+                                            const std::string& strategy, const RunArguments& a,
+                                            const std::string& save_levelsets,
+                                            py::object progress) {
+  const StrategyRegistry registry = default_registry({.save_levelsets = save_levelsets});
+  InterruptibleRun run(std::move(progress));
+  ReconstructOptions options{.strategy = strategy, .seed = a.seed_options(),
+                             .evolution = a.parameters(), .registry = &registry,
+                             .progress = run.observer(), .cancel = run.flag()};
+  check_options(options);
+  auto object = std::make_shared<MeshObject>();
+  object->result = run.run([&] { return reconstruct(*problem, options); });
+  object->problem = std::move(problem);
+  return object;
+}
+
+py::dict comparison_row(const Problem& problem, ComparisonRow& row) {
+  py::dict r = score_dict(problem, row.score);
+  r["name"] = row.strategy;
+  r["mean_normal_angle"] = row.mean_normal_angle;
+  r["interface_mismatch"] = row.interface_mismatch;
+  r["seconds"] = row.seconds;
+  r["iterations"] = row.iterations;
+  // Topology beside the volumes, as `vamir compare --json`: each region's connected pieces.
+  py::list materials = r["materials"];
+  for (MaterialId m = 0; m < problem.material_count(); ++m)
+    materials[m]["components"] = analysis::region_components(row.reconstruction, m).solid_components;
+  r["parameters"] = parameter_dict(row.parameters);
+  r["mesh"] = wrap_mesh(std::move(row.reconstruction));
+  return r;
+}
+
+py::list run_compare(const Problem& problem, const std::vector<std::string>& strategies,
+                     const RunArguments& a) {
+  const StrategyRegistry registry = default_registry();
+  InterruptibleRun run;
+  ComparisonOptions options;
+  options.strategies = strategies;
+  options.seed = a.seed_options();
+  options.parameters = a.parameters();
+  options.keep_meshes = KeepMeshes::yes;  // for the components and the rows' meshes
+  options.cancel = run.flag();
+  Comparison comparison = run.run([&] { return compare_strategies(problem, registry, options); });
+  py::list rows;
+  for (ComparisonRow& row : comparison.rows) rows.append(comparison_row(problem, row));
+  return rows;
+}
+
+}  // namespace
+
+py::dict reconstruct_report(const Problem& problem, const ReconstructResult& result) {
+  py::dict report = score_dict(problem, result.score);
+  report["strategy"] = result.strategy;
+  report["iterations"] = result.iterations;
+  report["mean_normal_angle"] = result.mean_normal_angle;
+  report["seed_mean_normal_angle"] = result.seed_mean_normal_angle;
+  report["seed"] = seed_statistics(result.subdivisions, result.seed_statistics);
+  report["parameters"] = parameter_dict(result.parameters);
+  py::dict seconds;
+  seconds["seed"] = result.seconds.seed;
+  seconds["evolve"] = result.seconds.evolve;
+  seconds["score"] = result.seconds.score;
+  py::dict strategy;
+  for (const auto& [stage, s] : result.seconds.strategy) strategy[py::str(stage)] = s;
+  seconds["strategy"] = strategy;
+  report["seconds"] = seconds;
+  return report;
+}
+
+void bind_reconstruct(py::module_& m) {
+  py::class_<SeedObject, std::shared_ptr<SeedObject>>(m, "Seed", R"doc(
+The topology pipeline's result (paper sections 3 and 4): a material label for every subcell of
+every mixed cell, the start of both evolutions. Made by vamir.seed.)doc")
+      .def_property_readonly("subdivisions", [](const SeedObject& s) { return s.seed.subdivisions; },
+                             "D, subcells per cell axis.")
+      .def_property_readonly("random_seed", [](const SeedObject& s) { return s.random_seed; })
+      .def_property_readonly("statistics", [](const SeedObject& s) {
+             return seed_statistics(s.seed.subdivisions, s.seed.statistics);
+           }, "As the report's `seed`: subdivisions, mixed, marching and discrete cells, Potts sweeps.")
+      .def("mesh", [](const SeedObject& s) { return wrap_mesh(seed_mesh(s.seed)); },
+           "The blocky seed mesh on the subcell faces (topology/seed_mesh.h).");
+
+  m.def("seed", &make_seed, py::arg("problem"), py::kw_only(),
+        py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
+        py::arg("max_sweeps") = SeedOptions{}.max_sweeps, R"doc(
+Runs the topology pipeline: D subcells per cell axis (1 to 64; the paper's D = 5), seed the
+quenched Potts model's random seed, max_sweeps its cap on sweeps.)doc");
+
+  m.def("strategies", [] { return default_registry().names(); },
+        "The registered strategy names: explicit, levelset and the baselines.");
+
+  m.def("reconstruct",
+        [](std::shared_ptr<Problem> problem, const std::string& strategy, int D,
+           std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
+           std::optional<double> tau, std::optional<int> max_sweeps,
+           std::optional<double> tolerance, const std::string& save_levelsets,
+           py::object progress) {
+          if (!save_levelsets.empty() && strategy != "levelset")
+            throw UsageError("save_levelsets needs strategy='levelset'");
+          return run_reconstruct(std::move(problem), strategy,
+                                 {D, seed, alpha, beta, tau, tolerance, max_sweeps},
+                                 save_levelsets, std::move(progress));
+        },
+        py::arg("problem"), py::arg("strategy") = "explicit", py::kw_only(),
+        py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
+        py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
+        py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
+        py::arg("save_levelsets") = "", py::arg("progress") = py::none(), R"doc(
+Seeds `problem`, evolves the Seed with the named strategy and scores the result, as
+`vamir reconstruct`; returns a vamir.Reconstruction whose `report` is the CLI's report.
+
+strategy: one of vamir.strategies() (explicit, levelset, plic, isosurface, ...).
+D: subcells per cell axis (the paper's 5); seed: every random choice's seed (1).
+alpha, beta, tau, max_sweeps, tolerance: the strategy's weights, subdivision threshold, cap on
+sweeps and stopping error (fraction units); None: the strategy's own defaults.
+save_levelsets: levelset only, write the final level sets there (.vdb).
+progress: called as progress(sweep, error) after every sweep with the strategy's own estimate;
+an exception it raises stops the run. The GIL is released during the run; Ctrl-C raises
+KeyboardInterrupt within a fraction of a second. Deterministic for any thread count.
+Raises ValueError on an unknown strategy or a rejected parameter.)doc");
+
+  m.def("compare",
+        [](const Problem& problem, std::optional<std::vector<std::string>> strategies, int D,
+           std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
+           std::optional<double> tau, std::optional<int> max_sweeps,
+           std::optional<double> tolerance) {
+          return run_compare(problem, strategies.value_or(std::vector<std::string>{}),
+                             {D, seed, alpha, beta, tau, tolerance, max_sweeps});
+        },
+        py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
+        py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
+        py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
+        py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(), R"doc(
+Runs each strategy (None: all, in registration order) from one Seed and scores each output with
+the metric, as `vamir compare --json`: one dict per strategy with the score's keys, name,
+mean_normal_angle (radians), interface_mismatch, seconds, iterations, parameters, each
+material's `components`, and `mesh` (a vamir.Reconstruction). Options as vamir.reconstruct.)doc");
+}
+
+}  // namespace vamir::python
