@@ -21,19 +21,23 @@ std::shared_ptr<Problem> make_problem(const py::object& fractions, const py::obj
                                       .nodes = nodes}));
 }
 
-std::optional<Vec3> optional_vec3(const std::optional<std::vector<double>>& v, const char* name) {
-  if (!v) return std::nullopt;
-  if (v->size() == 1) return Vec3{(*v)[0], (*v)[0], (*v)[0]};
-  if (v->size() != 2 && v->size() != 3)
+// None, one number for every axis, or one per axis (x, y[, z]); `z` fills a 2D z.
+std::optional<Vec3> optional_vec3(const py::object& value, const char* name, double z) {
+  if (value.is_none()) return std::nullopt;
+  if (!PySequence_Check(value.ptr())) {
+    const double x = value.cast<double>();
+    return Vec3{x, x, x};
+  }
+  const auto v = value.cast<std::vector<double>>();
+  if (v.size() != 2 && v.size() != 3)
     throw UsageError(std::string(name) + ": one value per axis (x, y[, z]) or one for all");
-  return Vec3{(*v)[0], (*v)[1], v->size() == 3 ? (*v)[2] : 1.0};
+  return Vec3{v[0], v[1], v.size() == 3 ? v[2] : z};
 }
 
-std::shared_ptr<Problem> read(const std::string& path,
-                              const std::optional<std::vector<double>>& spacing,
-                              const std::optional<std::vector<double>>& origin) {
-  const ReadOptions options{.spacing = optional_vec3(spacing, "spacing"),
-                            .origin = optional_vec3(origin, "origin")};
+std::shared_ptr<Problem> read(const std::string& path, const py::object& spacing,
+                              const py::object& origin) {
+  const ReadOptions options{.spacing = optional_vec3(spacing, "spacing", 1),
+                            .origin = optional_vec3(origin, "origin", 0)};
   py::gil_scoped_release release;
   return std::make_shared<Problem>(read_problem(path, options));
 }

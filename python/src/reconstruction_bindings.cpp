@@ -62,9 +62,16 @@ py::object to_meshio(py::object self) {
   py::list cells;
   cells.append(py::make_tuple(o.mesh().dimension == 3 ? "triangle" : "line", faces));
   py::dict cell_data;
-  cell_data["front_material"] = py::make_tuple(np.attr("array")(front_view(o.mesh(), self)));
-  cell_data["back_material"] = py::make_tuple(np.attr("array")(back_view(o.mesh(), self)));
-  for (const auto& [name, values] : data_arrays(o.face_arrays)) cell_data[name] = py::make_tuple(values);
+  // One list per cell block; meshio converts its items in place.
+  const auto block = [](py::object values) {
+    py::list list;
+    list.append(values);
+    return list;
+  };
+  cell_data["front_material"] = block(np.attr("array")(front_view(o.mesh(), self)));
+  cell_data["back_material"] = block(np.attr("array")(back_view(o.mesh(), self)));
+  for (const auto& [name, values] : data_arrays(o.face_arrays))
+    cell_data[name] = block(py::reinterpret_borrow<py::object>(values));
   return meshio.attr("Mesh")(np.attr("array")(points_view(o.mesh(), self)), cells,
                              py::arg("point_data") = data_arrays(o.point_arrays),
                              py::arg("cell_data") = cell_data);

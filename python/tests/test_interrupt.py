@@ -33,8 +33,11 @@ def test_ctrl_c_stops_a_64_cube_run():
         timer.cancel()
     assert "time" in sent, "the run ended before the signal"
     assert stopped - sent["time"] < 2.0
-    # The handler is Python's again, and the module still works.
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # Python's own handler is back: a Ctrl-C outside a run interrupts as usual.
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)
+    # And the module still works.
     assert vamir.reconstruct(vamir.generate("spheres", res=6), max_sweeps=2).report["faces"] > 0
 
 

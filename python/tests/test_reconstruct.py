@@ -40,7 +40,8 @@ def test_per_cell_volumes_sum_to_the_cell_volumes(spheres32):
     problem, mesh = spheres32["problem"], spheres32["mesh"]
     s = vamir.score(problem, mesh, per_cell=True)
     volumes, cell_volumes = s["volumes"], problem.cell_volumes()
-    assert volumes.shape == (3,) + problem.shape
+    materials = len(problem.material_names)
+    assert volumes.shape == (materials,) + problem.shape
     assert np.max(np.abs(volumes.sum(axis=0) - cell_volumes)) <= 1e-12
     # The per-cell error is the metric's: its max is e_max, its mean over the mixed cells E,
     # and it is what the CLI's file carries on each face.
@@ -50,7 +51,7 @@ def test_per_cell_volumes_sum_to_the_cell_volumes(spheres32):
     mixed = (problem.fractions > 1e-6).sum(axis=0) > 1  # limits.h: mixed_threshold
     assert mixed.sum() == s["mixed_cells"]
     assert abs(s["cell_error"][mixed].mean() - s["e_mixed"]) <= 1e-15
-    totals = volumes.reshape(3, -1).sum(axis=1)
+    totals = volumes.reshape(materials, -1).sum(axis=1)
     for total, material in zip(totals, s["materials"]):
         assert abs(total - material["reconstructed_volume"]) <= 1e-12
 
