@@ -3,6 +3,7 @@
 // (strategy/annealing.h) for scripts that follow or vary it.
 #include <pybind11/stl.h>
 
+#include <future>
 #include <memory>
 
 #include "bindings.h"
@@ -14,30 +15,55 @@
 namespace vamir::python {
 namespace {
 
-std::unique_ptr<Evolution> make_evolution(std::shared_ptr<Problem> problem, const SeedObject& seed,
-                                          const std::string& strategy,
-                                          std::optional<double> alpha, std::optional<double> beta,
-                                          std::optional<double> tau,
-                                          std::optional<int> max_sweeps,
-                                          std::optional<double> tolerance,
-                                          std::optional<std::uint64_t> random_seed) {
+// The evolution and the worker of its last step: after Ctrl-C that worker finishes its sweep
+// on its own, and every call waits for it first.
+struct EvolutionObject {
+  std::shared_ptr<Evolution> evolution;
+  std::shared_future<void> busy;
+
+  Evolution& idle() {
+    if (busy.valid()) {
+      py::gil_scoped_release release;
+      busy.wait();
+    }
+    return *evolution;
+  }
+};
+
+std::shared_ptr<EvolutionObject> make_evolution(
+    std::shared_ptr<Problem> problem, const SeedObject& seed, const std::string& strategy,
+    std::optional<double> alpha, std::optional<double> beta, std::optional<double> tau,
+    std::optional<int> max_sweeps, std::optional<double> tolerance,
+    std::optional<std::uint64_t> random_seed) {
   const EvolutionOptions options{
       .strategy = strategy,
       .evolution = {.alpha = alpha, .beta = beta, .tau = tau, .tolerance = tolerance,
                     .max_sweeps = max_sweeps,
                     .random_seed = random_seed.value_or(seed.random_seed)}};
-  py::gil_scoped_release release;
-  return std::make_unique<Evolution>(std::move(problem), seed.seed, options);
+  InterruptibleRun run;
+  auto object = std::make_shared<EvolutionObject>();
+  object->evolution = run.run([problem, labels = seed.seed, options]() mutable {
+    return std::make_shared<Evolution>(problem, std::move(labels), options);
+  });
+  return object;
 }
 
-double step(Evolution& evolution, int n) {
+double step(EvolutionObject& object, int n) {
   if (n < 0) throw UsageError("step: n must be >= 0");
+  std::shared_ptr<Evolution> evolution = object.evolution;
+  object.idle();
   InterruptibleRun run;
-  const RunControl control(Observer{}, run.flag());
-  return run.run([&] {
-    for (int i = 0; i < n; ++i) evolution.step(control);
-    return evolution.error();
-  });
+  const CancelFlag* flag = run.flag();
+  try {
+    return run.run([evolution, flag, n] {
+      const RunControl control(Observer{}, flag);
+      for (int i = 0; i < n; ++i) evolution->step(control);
+      return evolution->error();
+    });
+  } catch (...) {
+    object.busy = run.finished();
+    throw;
+  }
 }
 
 py::dict annealing_dict(const AnnealingOptions& a) {
@@ -101,7 +127,7 @@ AnnealingSchedule(alpha, beta, error, **Evolution.schedule["annealing"]) is the 
 
 void bind_evolution(py::module_& m) {
   bind_schedule(m);
-  py::class_<Evolution>(m, "Evolution", R"doc(
+  py::class_<EvolutionObject, std::shared_ptr<EvolutionObject>>(m, "Evolution", R"doc(
 An evolution stepped by the caller: the explicit strategy's active interface (paper section 5)
 or the level set, from a vamir.Seed, with alpha, beta (and the explicit strategy's tau) writable
 between steps, so that a script can run its own annealing schedule.
@@ -129,21 +155,29 @@ follows it gets vamir.reconstruct's mesh bit for bit:
       .def("step", &step, py::arg("n") = 1,
            "Runs n sweeps (level set: steps) with the current weights, the GIL released and "
            "Ctrl-C raising KeyboardInterrupt; returns error().")
-      .def("error", &Evolution::error,
+      .def("error", [](EvolutionObject& o) { return o.idle().error(); },
            "The paper's E from the evolution's own volumes (fraction units); vamir.score of "
            "mesh() gives the metric's.")
-      .def("mesh", [](const Evolution& e) { return wrap_mesh(e.mesh()); },
+      .def("mesh", [](EvolutionObject& o) { return wrap_mesh(o.idle().mesh()); },
            "The current interface mesh (a vamir.Reconstruction, a copy).")
-      .def_property_readonly("steps", &Evolution::steps, "Sweeps (steps) run so far.")
-      .def_property_readonly("strategy", &Evolution::strategy)
-      .def_property("alpha", &Evolution::alpha, &Evolution::set_alpha,
+      .def_property_readonly("steps", [](EvolutionObject& o) { return o.idle().steps(); },
+                             "Sweeps (steps) run so far.")
+      .def_property_readonly("strategy", [](EvolutionObject& o) { return o.idle().strategy(); })
+      .def_property("alpha", [](EvolutionObject& o) { return o.idle().alpha(); },
+                    [](EvolutionObject& o, double a) { o.idle().set_alpha(a); },
                     "Weight of the smoothing force, used by the next steps (>= 0).")
-      .def_property("beta", &Evolution::beta, &Evolution::set_beta,
+      .def_property("beta", [](EvolutionObject& o) { return o.idle().beta(); },
+                    [](EvolutionObject& o, double b) { o.idle().set_beta(b); },
                     "Weight of the volume force, used by the next steps (>= 0).")
-      .def_property("tau", &Evolution::tau, &Evolution::set_tau,
+      .def_property("tau", [](EvolutionObject& o) { return o.idle().tau(); },
+                    [](EvolutionObject& o, double t) {
+                      Evolution& e = o.idle();
+                      py::gil_scoped_release release;
+                      e.set_tau(t);
+                    },
                     "Explicit: the subdivision threshold (setting it restarts the interface "
                     "from the current mesh, volumes recomputed exactly); level set: None.")
-      .def_property_readonly("schedule", [](const Evolution& e) { return schedule_dict(e.schedule()); },
+      .def_property_readonly("schedule", [](EvolutionObject& o) { return schedule_dict(o.idle().schedule()); },
                              "The built-in schedule: annealing (AnnealingSchedule's keywords), "
                              "the initial alpha and beta, tolerance, max_steps, smoothing_steps.");
 }

@@ -50,18 +50,26 @@ void restore_handler() {
 
 }  // namespace
 
-InterruptibleRun::InterruptibleRun(py::object progress) : progress_(std::move(progress)) {}
+InterruptibleRun::InterruptibleRun(py::object progress) : progress_(std::move(progress)) {
+  std::promise<void> ready;
+  ready.set_value();
+  finished_ = ready.get_future().share();
+}
 
-Observer InterruptibleRun::observer() {
+Observer InterruptibleRun::observer() const {
   if (progress_.is_none()) return {};
-  return [this](const TracePoint& point) {
+  // The callable stays alive while the call is on; after it returned it is not touched.
+  PyObject* callable = progress_.ptr();
+  return [shared = shared_, callable](const TracePoint& point) {
+    std::lock_guard lock(shared->mutex);
+    if (shared->returned || shared->callback_error) return;
     py::gil_scoped_acquire gil;
-    if (callback_error_) return;
     try {
-      progress_(point.sweep, point.error);
+      const py::handle function(callable);
+      function(point.sweep, point.error);
     } catch (...) {
-      callback_error_ = std::current_exception();
-      cancel_.store(true);
+      shared->callback_error = std::current_exception();
+      shared->cancel.store(true);
     }
   };
 }
@@ -83,7 +91,14 @@ InterruptibleRun::SigintScope::~SigintScope() {
 }
 
 void InterruptibleRun::raise_cancelled() {
-  if (callback_error_) std::rethrow_exception(callback_error_);
+  std::exception_ptr callback_error;
+  {
+    py::gil_scoped_release release;  // the worker may hold the mutex while it waits for the GIL
+    std::lock_guard lock(shared_->mutex);
+    shared_->returned = true;
+    callback_error = shared_->callback_error;
+  }
+  if (callback_error) std::rethrow_exception(callback_error);
   // Python's SIGINT handler raises KeyboardInterrupt (or does what the script installed).
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   PyErr_SetString(PyExc_KeyboardInterrupt, "interrupted");

@@ -60,14 +60,15 @@ std::shared_ptr<MeshObject> run_reconstruct(std::shared_ptr<Problem> problem,
                                             const std::string& strategy, const RunArguments& a,
                                             const std::string& save_levelsets,
                                             py::object progress) {
-  const StrategyRegistry registry = default_registry({.save_levelsets = save_levelsets});
+  auto registry =
+      std::make_shared<const StrategyRegistry>(default_registry({.save_levelsets = save_levelsets}));
   InterruptibleRun run(std::move(progress));
   ReconstructOptions options{.strategy = strategy, .seed = a.seed_options(),
-                             .evolution = a.parameters(), .registry = &registry,
+                             .evolution = a.parameters(), .registry = registry.get(),
                              .progress = run.observer(), .cancel = run.flag()};
   check_options(options);
   auto object = std::make_shared<MeshObject>();
-  object->result = run.run([&] { return reconstruct(*problem, options); });
+  object->result = run.run([problem, registry, options] { return reconstruct(*problem, options); });
   object->problem = std::move(problem);
   return object;
 }
@@ -88,9 +89,9 @@ py::dict comparison_row(const Problem& problem, ComparisonRow& row) {
   return r;
 }
 
-py::list run_compare(const Problem& problem, const std::vector<std::string>& strategies,
+py::list run_compare(std::shared_ptr<Problem> problem, const std::vector<std::string>& strategies,
                      const RunArguments& a) {
-  const StrategyRegistry registry = default_registry();
+  auto registry = std::make_shared<const StrategyRegistry>(default_registry());
   InterruptibleRun run;
   ComparisonOptions options;
   options.strategies = strategies;
@@ -98,9 +99,10 @@ py::list run_compare(const Problem& problem, const std::vector<std::string>& str
   options.parameters = a.parameters();
   options.keep_meshes = KeepMeshes::yes;  // for the components and the rows' meshes
   options.cancel = run.flag();
-  Comparison comparison = run.run([&] { return compare_strategies(problem, registry, options); });
+  Comparison comparison = run.run(
+      [problem, registry, options] { return compare_strategies(*problem, *registry, options); });
   py::list rows;
-  for (ComparisonRow& row : comparison.rows) rows.append(comparison_row(problem, row));
+  for (ComparisonRow& row : comparison.rows) rows.append(comparison_row(*problem, row));
   return rows;
 }
 
@@ -178,11 +180,11 @@ KeyboardInterrupt within a fraction of a second. Deterministic for any thread co
 Raises ValueError on an unknown strategy or a rejected parameter.)doc");
 
   m.def("compare",
-        [](const Problem& problem, std::optional<std::vector<std::string>> strategies, int D,
+        [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies, int D,
            std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
            std::optional<double> tau, std::optional<int> max_sweeps,
            std::optional<double> tolerance) {
-          return run_compare(problem, strategies.value_or(std::vector<std::string>{}),
+          return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
                              {D, seed, alpha, beta, tau, tolerance, max_sweeps});
         },
         py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
