@@ -32,6 +32,7 @@ def test_ctrl_c_stops_a_64_cube_run():
     finally:
         timer.cancel()
     assert "time" in sent, "the run ended before the signal"
+    print(f"KeyboardInterrupt {stopped - sent['time']:.3f} s after SIGINT")
     assert stopped - sent["time"] < 2.0
     # Python's own handler is back: a Ctrl-C outside a run interrupts as usual.
     with pytest.raises(KeyboardInterrupt):
