@@ -90,8 +90,8 @@ Vec3 per_axis(const py::object& value, int dimension, double fallback, const cha
   }
   const auto items = value.cast<std::vector<double>>();
   if (int(items.size()) != dimension)
-    throw UsageError(std::string(name) + ": " + std::to_string(items.size()) +
-                     " values for a " + std::to_string(dimension) + "D grid (one per axis x, y" +
+    throw UsageError(std::string(name) + ": " + std::to_string(items.size()) + " values for a " +
+                     std::to_string(dimension) + "D grid (one per axis x, y" +
                      (dimension == 3 ? ", z)" : ")"));
   for (int a = 0; a < dimension; ++a) v[a] = items[a];
   return v;
@@ -145,14 +145,15 @@ Problem problem_from_arrays(const py::object& fractions, const ProblemArguments&
     names = material_names(args.names, planes.size());
   }
   Problem problem;
-  problem.grid = args.nodes.is_none()
-                     ? make_uniform_grid(dimension, cells, per_axis(args.origin, dimension, 0, "origin"),
-                                         per_axis(args.spacing, dimension, 1, "spacing"))
-                     : rectilinear_grid(args, dimension, cells);
+  problem.grid =
+      args.nodes.is_none()
+          ? make_uniform_grid(dimension, cells, per_axis(args.origin, dimension, 0, "origin"),
+                              per_axis(args.spacing, dimension, 1, "spacing"))
+          : rectilinear_grid(args, dimension, cells);
   problem.materials = std::move(names);
   const CellIndex nx = cells[0], ny = cells[1];
-  problem.fractions = Fractions::from_dense(
-      problem.grid.cell_count(), int(planes.size()), [&](CellIndex c, int m) {
+  problem.fractions =
+      Fractions::from_dense(problem.grid.cell_count(), int(planes.size()), [&](CellIndex c, int m) {
         const Plane& p = planes[m];
         const CellIndex i = c % nx, j = (c / nx) % ny, k = c / (nx * ny);
         return *reinterpret_cast<const double*>(p.data + k * p.strides[0] + j * p.strides[1] +
@@ -240,8 +241,10 @@ Reconstruction reconstruction_from_arrays(const py::object& points, const py::ob
     throw UsageError("Reconstruction: points must have shape (N, 3) or (N, 2), not " +
                      shape_text(p));
   if (f.ndim() != 2 || (f.shape(1) != 2 && f.shape(1) != 3))
-    throw UsageError("Reconstruction: faces must have shape (F, 3) (triangles) or (F, 2) "
-                     "(segments), not " + shape_text(f));
+    throw UsageError(
+        "Reconstruction: faces must have shape (F, 3) (triangles) or (F, 2) "
+        "(segments), not " +
+        shape_text(f));
   const py::ssize_t n = f.shape(0);
   if (fr.ndim() != 1 || bk.ndim() != 1 || fr.shape(0) != n || bk.shape(0) != n)
     throw UsageError("Reconstruction: front and back must have shape (" + std::to_string(n) +

@@ -37,7 +37,10 @@ std::shared_ptr<EvolutionObject> make_evolution(
     std::optional<std::uint64_t> random_seed) {
   const EvolutionOptions options{
       .strategy = strategy,
-      .evolution = {.alpha = alpha, .beta = beta, .tau = tau, .tolerance = tolerance,
+      .evolution = {.alpha = alpha,
+                    .beta = beta,
+                    .tau = tau,
+                    .tolerance = tolerance,
                     .max_sweeps = max_sweeps,
                     .random_seed = random_seed.value_or(seed.random_seed)}};
   InterruptibleRun run;
@@ -155,31 +158,38 @@ follows it gets vamir.reconstruct's mesh bit for bit:
       .def("step", &step, py::arg("n") = 1,
            "Runs n sweeps (level set: steps) with the current weights, the GIL released and "
            "Ctrl-C raising KeyboardInterrupt; returns error().")
-      .def("error", [](EvolutionObject& o) { return o.idle().error(); },
-           "The paper's E from the evolution's own volumes (fraction units); vamir.score of "
-           "mesh() gives the metric's.")
-      .def("mesh", [](EvolutionObject& o) { return wrap_mesh(o.idle().mesh()); },
-           "The current interface mesh (a vamir.Reconstruction, a copy).")
-      .def_property_readonly("steps", [](EvolutionObject& o) { return o.idle().steps(); },
-                             "Sweeps (steps) run so far.")
+      .def(
+          "error", [](EvolutionObject& o) { return o.idle().error(); },
+          "The paper's E from the evolution's own volumes (fraction units); vamir.score of "
+          "mesh() gives the metric's.")
+      .def(
+          "mesh", [](EvolutionObject& o) { return wrap_mesh(o.idle().mesh()); },
+          "The current interface mesh (a vamir.Reconstruction, a copy).")
+      .def_property_readonly(
+          "steps", [](EvolutionObject& o) { return o.idle().steps(); },
+          "Sweeps (steps) run so far.")
       .def_property_readonly("strategy", [](EvolutionObject& o) { return o.idle().strategy(); })
-      .def_property("alpha", [](EvolutionObject& o) { return o.idle().alpha(); },
-                    [](EvolutionObject& o, double a) { o.idle().set_alpha(a); },
-                    "Weight of the smoothing force, used by the next steps (>= 0).")
-      .def_property("beta", [](EvolutionObject& o) { return o.idle().beta(); },
-                    [](EvolutionObject& o, double b) { o.idle().set_beta(b); },
-                    "Weight of the volume force, used by the next steps (>= 0).")
-      .def_property("tau", [](EvolutionObject& o) { return o.idle().tau(); },
-                    [](EvolutionObject& o, double t) {
-                      Evolution& e = o.idle();
-                      py::gil_scoped_release release;
-                      e.set_tau(t);
-                    },
-                    "Explicit: the subdivision threshold (setting it restarts the interface "
-                    "from the current mesh, volumes recomputed exactly); level set: None.")
-      .def_property_readonly("schedule", [](EvolutionObject& o) { return schedule_dict(o.idle().schedule()); },
-                             "The built-in schedule: annealing (AnnealingSchedule's keywords), "
-                             "the initial alpha and beta, tolerance, max_steps, smoothing_steps.");
+      .def_property(
+          "alpha", [](EvolutionObject& o) { return o.idle().alpha(); },
+          [](EvolutionObject& o, double a) { o.idle().set_alpha(a); },
+          "Weight of the smoothing force, used by the next steps (>= 0).")
+      .def_property(
+          "beta", [](EvolutionObject& o) { return o.idle().beta(); },
+          [](EvolutionObject& o, double b) { o.idle().set_beta(b); },
+          "Weight of the volume force, used by the next steps (>= 0).")
+      .def_property(
+          "tau", [](EvolutionObject& o) { return o.idle().tau(); },
+          [](EvolutionObject& o, double t) {
+            Evolution& e = o.idle();
+            py::gil_scoped_release release;
+            e.set_tau(t);
+          },
+          "Explicit: the subdivision threshold (setting it restarts the interface "
+          "from the current mesh, volumes recomputed exactly); level set: None.")
+      .def_property_readonly(
+          "schedule", [](EvolutionObject& o) { return schedule_dict(o.idle().schedule()); },
+          "The built-in schedule: annealing (AnnealingSchedule's keywords), "
+          "the initial alpha and beta, tolerance, max_steps, smoothing_steps.");
 }
 
 }  // namespace vamir::python

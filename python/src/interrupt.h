@@ -58,7 +58,8 @@ class InterruptibleRun {
         promise->set_exception(std::current_exception());
       }
       exited.set_value();
-    }).detach();
+    })
+        .detach();
     SigintScope scope(&shared_->cancel);
     if (!wait(result)) raise_cancelled();
     try {
@@ -74,8 +75,8 @@ class InterruptibleRun {
  private:
   struct Shared {
     CancelFlag cancel{false};
-    std::mutex mutex;        // held while the callback runs, and to mark the call returned
-    bool returned = false;   // the call has returned: the worker calls nothing more
+    std::mutex mutex;       // held while the callback runs, and to mark the call returned
+    bool returned = false;  // the call has returned: the worker calls nothing more
     std::exception_ptr callback_error;
   };
 

@@ -16,9 +16,8 @@ namespace {
 std::shared_ptr<Problem> make_problem(const py::object& fractions, const py::object& spacing,
                                       const py::object& origin, const py::object& names,
                                       const py::object& nodes) {
-  return std::make_shared<Problem>(
-      problem_from_arrays(fractions, {.spacing = spacing, .origin = origin, .names = names,
-                                      .nodes = nodes}));
+  return std::make_shared<Problem>(problem_from_arrays(
+      fractions, {.spacing = spacing, .origin = origin, .names = names, .nodes = nodes}));
 }
 
 // None, one number for every axis, or one per axis (x, y[, z]); `z` fills a 2D z.
@@ -44,8 +43,8 @@ std::shared_ptr<Problem> read(const std::string& path, const py::object& spacing
 
 py::tuple node_arrays(const Problem& p) {
   py::list axes;
-  for (int a = 0; a < p.grid.dimension; ++a) axes.append(py::array_t<double>(
-      py::ssize_t(p.grid.nodes[a].size()), p.grid.nodes[a].data()));
+  for (int a = 0; a < p.grid.dimension; ++a)
+    axes.append(py::array_t<double>(py::ssize_t(p.grid.nodes[a].size()), p.grid.nodes[a].data()));
   return py::tuple(axes);
 }
 
@@ -57,7 +56,8 @@ py::array_t<double> cell_volumes(const Problem& p) {
 
 std::string problem_repr(const Problem& p) {
   std::string shape;
-  for (const py::ssize_t n : grid_shape(p.grid)) shape += (shape.empty() ? "" : ", ") + std::to_string(n);
+  for (const py::ssize_t n : grid_shape(p.grid))
+    shape += (shape.empty() ? "" : ", ") + std::to_string(n);
   return "<vamir.Problem " + std::to_string(p.grid.dimension) + "D (" + shape + ") cells, " +
          std::to_string(p.material_count()) + " materials: " + comma_list(p.materials) + ">";
 }
@@ -83,12 +83,14 @@ Raises ValueError (vamir.InputError) naming the cell and the rule it breaks, as 
       .def(py::init(&make_problem), py::arg("fractions"), py::kw_only(),
            py::arg("spacing") = py::none(), py::arg("origin") = py::none(),
            py::arg("names") = py::none(), py::arg("nodes") = py::none())
-      .def_property_readonly("dimension", [](const Problem& p) { return p.grid.dimension; },
-                             "2 or 3.")
-      .def_property_readonly("shape", [](const Problem& p) { return py::tuple(py::cast(grid_shape(p.grid))); },
-                             "Cells per axis as (nz, ny, nx) (3D) or (ny, nx) (2D).")
-      .def_property_readonly("material_names", [](const Problem& p) { return p.materials; },
-                             "The materials' names; a material's id indexes this list.")
+      .def_property_readonly(
+          "dimension", [](const Problem& p) { return p.grid.dimension; }, "2 or 3.")
+      .def_property_readonly(
+          "shape", [](const Problem& p) { return py::tuple(py::cast(grid_shape(p.grid))); },
+          "Cells per axis as (nz, ny, nx) (3D) or (ny, nx) (2D).")
+      .def_property_readonly(
+          "material_names", [](const Problem& p) { return p.materials; },
+          "The materials' names; a material's id indexes this list.")
       .def_property_readonly("fractions", &dense_fractions,
                              "The fractions as a new float64 array (materials, [nz,] ny, nx) "
                              "(vamir stores them sparsely, so this is a copy).")
@@ -96,12 +98,15 @@ Raises ValueError (vamir.InputError) naming the cell and the rule it breaks, as 
                              "Node coordinates per axis (x, y[, z]), world units.")
       .def("cell_volumes", &cell_volumes,
            "Each cell's volume (area in 2D), world units, shaped like the grid.")
-      .def("write", [](const Problem& p, const std::string& path) {
-             py::gil_scoped_release release;
-             write_problem(p, path);
-           }, py::arg("path"),
-           "Writes the problem by the path's extension (.npy, .vdb, .vtk, .vti, .vtr), "
-           "atomically. Raises ValueError on a format that cannot hold it.")
+      .def(
+          "write",
+          [](const Problem& p, const std::string& path) {
+            py::gil_scoped_release release;
+            write_problem(p, path);
+          },
+          py::arg("path"),
+          "Writes the problem by the path's extension (.npy, .vdb, .vtk, .vti, .vtr), "
+          "atomically. Raises ValueError on a format that cannot hold it.")
       .def("__repr__", &problem_repr);
 
   m.def("read", &read, py::arg("path"), py::kw_only(), py::arg("spacing") = py::none(),
@@ -111,13 +116,15 @@ spacing and origin (one value or one per axis) apply to .npy files, which carry 
 Raises ValueError (vamir.InputError) naming the file, and the cell and rule where a fraction is
 wrong, with the message the CLI prints.)doc");
 
-  m.def("generate", [](const std::string& name, int res, int materials, std::uint64_t seed) {
-          return std::make_shared<Problem>(generate_case(
-              name, {.resolution = res, .materials = materials, .random_seed = seed}));
-        },
-        py::arg("case"), py::kw_only(), py::arg("res") = CaseOptions{}.resolution,
-        py::arg("materials") = CaseOptions{}.materials,
-        py::arg("seed") = CaseOptions{}.random_seed, R"doc(
+  m.def(
+      "generate",
+      [](const std::string& name, int res, int materials, std::uint64_t seed) {
+        return std::make_shared<Problem>(
+            generate_case(name, {.resolution = res, .materials = materials, .random_seed = seed}));
+      },
+      py::arg("case"), py::kw_only(), py::arg("res") = CaseOptions{}.resolution,
+      py::arg("materials") = CaseOptions{}.materials, py::arg("seed") = CaseOptions{}.random_seed,
+      R"doc(
 One of the paper's analytic cases (section 6) with exact fractions, as `vamir generate`.
 res: cells per axis (0: the case's default); materials: voronoi's region count (0: 8);
 seed: voronoi's random sites. Raises ValueError on an unknown case, listing the known ones.)doc");

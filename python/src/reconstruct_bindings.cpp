@@ -26,8 +26,12 @@ struct RunArguments {
 
   SeedOptions seed_options() const { return {.subdivisions = D, .random_seed = seed}; }
   EvolutionParameters parameters() const {
-    return {.alpha = alpha, .beta = beta, .tau = tau, .tolerance = tolerance,
-            .max_sweeps = max_sweeps, .random_seed = seed};
+    return {.alpha = alpha,
+            .beta = beta,
+            .tau = tau,
+            .tolerance = tolerance,
+            .max_sweeps = max_sweeps,
+            .random_seed = seed};
   }
 };
 
@@ -51,8 +55,8 @@ SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_
   SeedObject object;
   object.random_seed = seed;
   py::gil_scoped_release release;
-  object.seed = vamir::seed(problem, {.subdivisions = D, .random_seed = seed,
-                                      .max_sweeps = max_sweeps});
+  object.seed =
+      vamir::seed(problem, {.subdivisions = D, .random_seed = seed, .max_sweeps = max_sweeps});
   return object;
 }
 
@@ -60,12 +64,15 @@ std::shared_ptr<MeshObject> run_reconstruct(std::shared_ptr<Problem> problem,
                                             const std::string& strategy, const RunArguments& a,
                                             const std::string& save_levelsets,
                                             py::object progress) {
-  auto registry =
-      std::make_shared<const StrategyRegistry>(default_registry({.save_levelsets = save_levelsets}));
+  auto registry = std::make_shared<const StrategyRegistry>(
+      default_registry({.save_levelsets = save_levelsets}));
   InterruptibleRun run(std::move(progress));
-  ReconstructOptions options{.strategy = strategy, .seed = a.seed_options(),
-                             .evolution = a.parameters(), .registry = registry.get(),
-                             .progress = run.observer(), .cancel = run.flag()};
+  ReconstructOptions options{.strategy = strategy,
+                             .seed = a.seed_options(),
+                             .evolution = a.parameters(),
+                             .registry = registry.get(),
+                             .progress = run.observer(),
+                             .cancel = run.flag()};
   check_options(options);
   auto object = std::make_shared<MeshObject>();
   object->result = run.run([problem, registry, options] { return reconstruct(*problem, options); });
@@ -83,7 +90,8 @@ py::dict comparison_row(const Problem& problem, ComparisonRow& row) {
   // Topology beside the volumes, as `vamir compare --json`: each region's connected pieces.
   py::list materials = r["materials"];
   for (MaterialId m = 0; m < problem.material_count(); ++m)
-    materials[m]["components"] = analysis::region_components(row.reconstruction, m).solid_components;
+    materials[m]["components"] =
+        analysis::region_components(row.reconstruction, m).solid_components;
   r["parameters"] = parameter_dict(row.parameters);
   r["mesh"] = wrap_mesh(std::move(row.reconstruction));
   return r;
@@ -131,14 +139,19 @@ void bind_reconstruct(py::module_& m) {
   py::class_<SeedObject, std::shared_ptr<SeedObject>>(m, "Seed", R"doc(
 The topology pipeline's result (paper sections 3 and 4): a material label for every subcell of
 every mixed cell, the start of both evolutions. Made by vamir.seed.)doc")
-      .def_property_readonly("subdivisions", [](const SeedObject& s) { return s.seed.subdivisions; },
-                             "D, subcells per cell axis.")
+      .def_property_readonly(
+          "subdivisions", [](const SeedObject& s) { return s.seed.subdivisions; },
+          "D, subcells per cell axis.")
       .def_property_readonly("random_seed", [](const SeedObject& s) { return s.random_seed; })
-      .def_property_readonly("statistics", [](const SeedObject& s) {
-             return seed_statistics(s.seed.subdivisions, s.seed.statistics);
-           }, "As the report's `seed`: subdivisions, mixed, marching and discrete cells, Potts sweeps.")
-      .def("mesh", [](const SeedObject& s) { return wrap_mesh(seed_mesh(s.seed)); },
-           "The blocky seed mesh on the subcell faces (topology/seed_mesh.h).");
+      .def_property_readonly(
+          "statistics",
+          [](const SeedObject& s) {
+            return seed_statistics(s.seed.subdivisions, s.seed.statistics);
+          },
+          "As the report's `seed`: subdivisions, mixed, marching and discrete cells, Potts sweeps.")
+      .def(
+          "mesh", [](const SeedObject& s) { return wrap_mesh(seed_mesh(s.seed)); },
+          "The blocky seed mesh on the subcell faces (topology/seed_mesh.h).");
 
   m.def("seed", &make_seed, py::arg("problem"), py::kw_only(),
         py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
@@ -146,26 +159,27 @@ every mixed cell, the start of both evolutions. Made by vamir.seed.)doc")
 Runs the topology pipeline: D subcells per cell axis (1 to 64; the paper's D = 5), seed the
 quenched Potts model's random seed, max_sweeps its cap on sweeps.)doc");
 
-  m.def("strategies", [] { return default_registry().names(); },
-        "The registered strategy names: explicit, levelset and the baselines.");
+  m.def(
+      "strategies", [] { return default_registry().names(); },
+      "The registered strategy names: explicit, levelset and the baselines.");
 
-  m.def("reconstruct",
-        [](std::shared_ptr<Problem> problem, const std::string& strategy, int D,
-           std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
-           std::optional<double> tau, std::optional<int> max_sweeps,
-           std::optional<double> tolerance, const std::string& save_levelsets,
-           py::object progress) {
-          if (!save_levelsets.empty() && strategy != "levelset")
-            throw UsageError("save_levelsets needs strategy='levelset'");
-          return run_reconstruct(std::move(problem), strategy,
-                                 {D, seed, alpha, beta, tau, tolerance, max_sweeps},
-                                 save_levelsets, std::move(progress));
-        },
-        py::arg("problem"), py::arg("strategy") = "explicit", py::kw_only(),
-        py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
-        py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
-        py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
-        py::arg("save_levelsets") = "", py::arg("progress") = py::none(), R"doc(
+  m.def(
+      "reconstruct",
+      [](std::shared_ptr<Problem> problem, const std::string& strategy, int D, std::uint64_t seed,
+         std::optional<double> alpha, std::optional<double> beta, std::optional<double> tau,
+         std::optional<int> max_sweeps, std::optional<double> tolerance,
+         const std::string& save_levelsets, py::object progress) {
+        if (!save_levelsets.empty() && strategy != "levelset")
+          throw UsageError("save_levelsets needs strategy='levelset'");
+        return run_reconstruct(std::move(problem), strategy,
+                               {D, seed, alpha, beta, tau, tolerance, max_sweeps}, save_levelsets,
+                               std::move(progress));
+      },
+      py::arg("problem"), py::arg("strategy") = "explicit", py::kw_only(),
+      py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
+      py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
+      py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
+      py::arg("save_levelsets") = "", py::arg("progress") = py::none(), R"doc(
 Seeds `problem`, evolves the Seed with the named strategy and scores the result, as
 `vamir reconstruct`; returns a vamir.Reconstruction whose `report` is the CLI's report.
 
@@ -179,18 +193,19 @@ an exception it raises stops the run. The GIL is released during the run; Ctrl-C
 KeyboardInterrupt within a fraction of a second. Deterministic for any thread count.
 Raises ValueError on an unknown strategy or a rejected parameter.)doc");
 
-  m.def("compare",
-        [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies, int D,
-           std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
-           std::optional<double> tau, std::optional<int> max_sweeps,
-           std::optional<double> tolerance) {
-          return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
-                             {D, seed, alpha, beta, tau, tolerance, max_sweeps});
-        },
-        py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
-        py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
-        py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
-        py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(), R"doc(
+  m.def(
+      "compare",
+      [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies,
+         int D, std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
+         std::optional<double> tau, std::optional<int> max_sweeps,
+         std::optional<double> tolerance) {
+        return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
+                           {D, seed, alpha, beta, tau, tolerance, max_sweeps});
+      },
+      py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
+      py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
+      py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
+      py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(), R"doc(
 Runs each strategy (None: all, in registration order) from one Seed and scores each output with
 the metric, as `vamir compare --json`: one dict per strategy with the score's keys, name,
 mean_normal_angle (radians), interface_mismatch, seconds, iterations, parameters, each

@@ -47,8 +47,9 @@ void write_mesh(const MeshObject& o, const std::string& path,
     return;
   }
   if (!fields.empty())
-    throw UsageError("fields are interpolated from a problem: only a mesh from "
-                     "vamir.reconstruct carries one");
+    throw UsageError(
+        "fields are interpolated from a problem: only a mesh from "
+        "vamir.reconstruct carries one");
   write_reconstruction(o.mesh(), path,
                        {.face_arrays = o.face_arrays, .point_arrays = o.point_arrays});
 }
@@ -102,34 +103,47 @@ e.g. to score another tool's mesh with vamir.score. The array properties are rea
       .def(py::init(&mesh_from_arrays), py::arg("points"), py::arg("faces"), py::arg("front"),
            py::arg("back"), py::arg("material_names") = std::vector<std::string>{})
       .def_property_readonly("dimension", [](const MeshObject& o) { return o.mesh().dimension; })
-      .def_property_readonly("points", [](py::object self) {
-             return points_view(self.cast<const MeshObject&>().mesh(), self);
-           }, "(N, 3) float64, world units (z = 0 in 2D); a read-only view.")
-      .def_property_readonly("faces", [](py::object self) {
-             return faces_view(self.cast<const MeshObject&>().mesh(), self);
-           }, "(F, 3) (triangles, 3D) or (F, 2) (segments, 2D) uint32 point indices; a view.")
-      .def_property_readonly("front", [](py::object self) {
-             return front_view(self.cast<const MeshObject&>().mesh(), self);
-           }, "(F,) int32: each face's material on its normal's side (-1: outside); a view.")
-      .def_property_readonly("back", [](py::object self) {
-             return back_view(self.cast<const MeshObject&>().mesh(), self);
-           }, "(F,) int32: each face's material on the other side; a view.")
+      .def_property_readonly(
+          "points",
+          [](py::object self) { return points_view(self.cast<const MeshObject&>().mesh(), self); },
+          "(N, 3) float64, world units (z = 0 in 2D); a read-only view.")
+      .def_property_readonly(
+          "faces",
+          [](py::object self) { return faces_view(self.cast<const MeshObject&>().mesh(), self); },
+          "(F, 3) (triangles, 3D) or (F, 2) (segments, 2D) uint32 point indices; a view.")
+      .def_property_readonly(
+          "front",
+          [](py::object self) { return front_view(self.cast<const MeshObject&>().mesh(), self); },
+          "(F,) int32: each face's material on its normal's side (-1: outside); a view.")
+      .def_property_readonly(
+          "back",
+          [](py::object self) { return back_view(self.cast<const MeshObject&>().mesh(), self); },
+          "(F,) int32: each face's material on the other side; a view.")
       .def_property_readonly("material_names",
                              [](const MeshObject& o) { return o.mesh().materials; })
-      .def_property_readonly("face_data", [](const MeshObject& o) { return data_arrays(o.face_arrays); },
-                             "The file's other per-face arrays (name -> array); empty otherwise.")
-      .def_property_readonly("point_data", [](const MeshObject& o) { return data_arrays(o.point_arrays); },
-                             "The file's other per-point arrays (name -> array).")
-      .def_property_readonly("report", [](const MeshObject& o) -> py::object {
-             if (!o.problem) return py::none();
-             return reconstruct_report(*o.problem, o.result);
-           }, "From vamir.reconstruct: the report of `vamir reconstruct --report` (every figure "
-              "from the metric); None otherwise.")
-      .def_property_readonly("trace", [](const MeshObject& o) {
-             py::list trace;
-             for (const TracePoint& t : o.result.trace) trace.append(py::make_tuple(t.sweep, t.error));
-             return trace;
-           }, "From vamir.reconstruct: (sweep, the strategy's own error estimate) per sweep.")
+      .def_property_readonly(
+          "face_data", [](const MeshObject& o) { return data_arrays(o.face_arrays); },
+          "The file's other per-face arrays (name -> array); empty otherwise.")
+      .def_property_readonly(
+          "point_data", [](const MeshObject& o) { return data_arrays(o.point_arrays); },
+          "The file's other per-point arrays (name -> array).")
+      .def_property_readonly(
+          "report",
+          [](const MeshObject& o) -> py::object {
+            if (!o.problem) return py::none();
+            return reconstruct_report(*o.problem, o.result);
+          },
+          "From vamir.reconstruct: the report of `vamir reconstruct --report` (every figure "
+          "from the metric); None otherwise.")
+      .def_property_readonly(
+          "trace",
+          [](const MeshObject& o) {
+            py::list trace;
+            for (const TracePoint& t : o.result.trace)
+              trace.append(py::make_tuple(t.sweep, t.error));
+            return trace;
+          },
+          "From vamir.reconstruct: (sweep, the strategy's own error estimate) per sweep.")
       .def("write", &write_mesh, py::arg("path"), py::arg("fields") = std::vector<std::string>{},
            R"doc(
 Writes the mesh by the path's extension (.vtk, .vtp, .ply, .obj; from vamir.reconstruct also

@@ -57,8 +57,7 @@ py::dict score_dict(const Problem& problem, const Score& score) {
   py::list materials;
   for (std::size_t m = 0; m < score.materials.size(); ++m) {
     py::dict material;
-    material["name"] =
-        m < problem.materials.size() ? problem.materials[m] : std::to_string(m);
+    material["name"] = m < problem.materials.size() ? problem.materials[m] : std::to_string(m);
     material["reconstructed_volume"] = score.materials[m].reconstructed;
     material["given_volume"] = score.materials[m].given;
     materials.append(material);

@@ -251,4 +251,4 @@ void Evolution::set_tau(double tau) { state_->stepper->set_tau(tau); }
 const ScheduleSettings& Evolution::schedule() const { return state_->schedule; }
 const std::string& Evolution::strategy() const { return state_->strategy; }
 
-}  // namespace vamir::api
+}  // namespace vamir::inline api

@@ -97,4 +97,4 @@ class Evolution {
   std::unique_ptr<State> state_;
 };
 
-}  // namespace vamir::api
+}  // namespace vamir::inline api
