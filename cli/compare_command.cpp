@@ -47,10 +47,12 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
   j["seed"] = {{"subdivisions", c.subdivisions},      {"mixed_cells", st.mixed_cells},
                {"marching_cells", st.marching_cells}, {"discrete_cells", st.discrete_cells},
                {"potts_sweeps", st.potts_sweeps},     {"seconds", c.seed_seconds}};
+  j["noise_floor"] = noise_floor_json(problem, c.noise_floor);
   j["strategies"] = nlohmann::json::array();
   for (const ComparisonRow& row : c.rows) {
     nlohmann::json r = score_json(problem, row.score);
     r["name"] = row.strategy;
+    r["cleaned"] = cleaned_score_json(row.cleaned_score);
     r["mean_normal_angle"] = row.mean_normal_angle;
     r["interface_mismatch"] = row.interface_mismatch;
     r["seconds"] = row.seconds;
@@ -83,22 +85,25 @@ void print_table(std::ostream& out, const Comparison& c, const CompareArguments&
       << " discrete cells, " << fixed(c.seed_seconds, 2)
       << " s); every figure from the metric (vamir score)\n";
   const std::vector<std::pair<std::string, int>> columns = {
-      {"method", 20},    {"E %", 10},   {"max %", 10}, {"mean %", 10},
-      {"defect", 9},     {"open", 7},   {"crack", 9},  {"mismatch", 10},
-      {"angle deg", 10}, {"faces", 10}, {"seconds", 9}};
+      {"method", 20},   {"E %", 10},       {"E cl %", 10}, {"max %", 10},
+      {"mean %", 10},   {"defect", 9},     {"open", 7},    {"crack", 9},
+      {"mismatch", 10}, {"angle deg", 10}, {"faces", 10},  {"seconds", 9}};
   for (const auto& [name, width] : columns) out << std::setw(width) << name;
   out << "\n";
   for (const ComparisonRow& row : c.rows) {
     const Score& s = row.score;
     out << std::setw(20) << row.strategy << std::setw(10) << general(100 * s.e_mixed)
-        << std::setw(10) << general(100 * s.e_max) << std::setw(10) << general(100 * s.e_all)
-        << std::setw(9) << general(s.partition_defect) << std::setw(7) << s.open_edges
-        << std::setw(9) << general(s.crack_measure) << std::setw(10)
-        << general(row.interface_mismatch) << std::setw(10)
-        << fixed(degrees(row.mean_normal_angle), 2) << std::setw(10) << s.faces << std::setw(9)
-        << fixed(row.seconds, 2) << "\n";
+        << std::setw(10) << general(100 * row.cleaned_score.e_mixed) << std::setw(10)
+        << general(100 * s.e_max) << std::setw(10) << general(100 * s.e_all) << std::setw(9)
+        << general(s.partition_defect) << std::setw(7) << s.open_edges << std::setw(9)
+        << general(s.crack_measure) << std::setw(10) << general(row.interface_mismatch)
+        << std::setw(10) << fixed(degrees(row.mean_normal_angle), 2) << std::setw(10) << s.faces
+        << std::setw(9) << fixed(row.seconds, 2) << "\n";
   }
-  out << "E: the paper's mean over mixed cells of the max error; mean: over all cells; defect: "
+  out << "E: the paper's mean over mixed cells of the max error (E cl: against the fractions "
+         "without the haze below the noise floor, "
+      << general(c.noise_floor.noise_floor) << ", set aside in " << c.noise_floor.cleaned_cells
+      << " cells); mean: over all cells; defect: "
          "max |sum of fractions - 1|;\nopen: unmatched edges (2D: vertices), crack their length "
          "(2D: count); mismatch: cell-face area (2D: length) where neighbouring\ncells disagree "
          "(PLIC's crack); angle: mean angle between neighbouring faces of one interface.\n";

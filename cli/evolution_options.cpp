@@ -7,6 +7,11 @@ void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
   cmd->add_option("-D,--D", a.seed.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  cmd->add_option(
+         "--noise-floor", a.seed.noise_floor,
+         "Fractions below this are solver haze: set aside before the Seed, so the material "
+         "grows no speck region there (0 keeps every fraction)")
+      ->capture_default_str();
   cmd->add_option("--alpha", a.alpha, "Weight of the smoothing force (strategy default if unset)");
   cmd->add_option("--beta", a.beta, "Weight of the volume force (strategy default if unset)");
   cmd->add_option("--tau", a.tau, "Subdivision threshold (strategy default if unset)");

@@ -50,6 +50,26 @@ nlohmann::json seed_statistics_json(int subdivisions, const SeedStatistics& s) {
           {"potts_sweeps", s.potts_sweeps}};
 }
 
+nlohmann::json cleaned_score_json(const Score& score) {
+  return {{"e_mixed", score.e_mixed},
+          {"e_max", score.e_max},
+          {"e_all", score.e_all},
+          {"mixed_cells", score.mixed_cells}};
+}
+
+nlohmann::json noise_floor_json(const Problem& problem, const NoiseFloorReport& report) {
+  nlohmann::json j{{"noise_floor", report.noise_floor},
+                   {"cleaned_cells", report.cleaned_cells},
+                   {"mixed_made_pure", report.mixed_made_pure},
+                   {"largest_set_aside", report.largest_set_aside},
+                   {"set_aside", nlohmann::json::array()}};
+  for (std::size_t m = 0; m < report.set_aside.size(); ++m)
+    j["set_aside"].push_back(
+        {{"name", m < problem.materials.size() ? problem.materials[m] : std::to_string(m)},
+         {"volume", report.set_aside[m]}});
+  return j;
+}
+
 nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult& result) {
   nlohmann::json report = score_json(problem, result.score);
   report["strategy"] = result.strategy;
@@ -57,6 +77,8 @@ nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult&
   report["mean_normal_angle"] = result.mean_normal_angle;
   report["seed_mean_normal_angle"] = result.seed_mean_normal_angle;
   report["seed"] = seed_statistics_json(result.subdivisions, result.seed_statistics);
+  report["cleaned"] = cleaned_score_json(result.cleaned_score);
+  report["noise_floor"] = noise_floor_json(problem, result.noise_floor);
   for (const auto& [name, value] : result.parameters) report["parameters"][name] = value;
   const StageSeconds& seconds = result.seconds;
   report["seconds"] = {{"seed", seconds.seed}, {"evolve", seconds.evolve}, {"score", seconds.score}};

@@ -19,8 +19,17 @@ void print_score(std::ostream& out, const Problem& problem, const Score& score);
 /// The Seed's statistics: subdivisions, mixed, marching and discrete cells, Potts sweeps.
 nlohmann::json seed_statistics_json(int subdivisions, const SeedStatistics& statistics);
 
-/// `vamir reconstruct`'s report: score_json's keys, strategy, iterations, mean normal angles of
-/// the output and the seed mesh, seed (seed_statistics_json), parameters, seconds per stage.
+/// The figures of a score against the cleaned fractions: e_mixed, e_max, e_all, mixed_cells.
+nlohmann::json cleaned_score_json(const Score& score);
+
+/// What the noise floor set aside: noise_floor, cleaned_cells, mixed_made_pure,
+/// largest_set_aside, set_aside (list of {name, volume}).
+nlohmann::json noise_floor_json(const Problem& problem, const NoiseFloorReport& report);
+
+/// `vamir reconstruct`'s report: score_json's keys (against the fractions as given), strategy,
+/// iterations, mean normal angles of the output and the seed mesh, seed (seed_statistics_json),
+/// cleaned (cleaned_score_json: against the fractions without the haze), noise_floor
+/// (noise_floor_json), parameters, seconds per stage.
 nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult& result);
 
 }  // namespace vamir::cli

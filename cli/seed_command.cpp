@@ -159,6 +159,9 @@ void add_seed_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--potts-sweeps", args->options.max_sweeps, "Cap on quenched Potts sweeps")
       ->capture_default_str();
+  cmd->add_option("--noise-floor", args->options.noise_floor,
+                  "Fractions below this are solver haze and get no subcells (0 keeps every one)")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->output, "Output mesh (.vtk, .vtp, .ply or .obj)")
       ->required();
   cmd->add_option("--surfaces", args->surfaces,

@@ -73,3 +73,9 @@ set_tests_properties(vtk_polydata_readback_test PROPERTIES LABELS vtk SKIP_RETUR
 
 add_subdirectory(openfoam)
 add_subdirectory(bench)
+
+# Solver output: the tolerance of validation, the noise floor, and the corpus of solver runs.
+vamir_test(validate_test vamir::vamir)
+vamir_test(noise_floor_test vamir::vamir)
+vamir_test(corpus_test vamir::vamir)
+target_compile_definitions(corpus_test PRIVATE VAMIR_CORPUS_DIR="${PROJECT_SOURCE_DIR}/data/corpus")

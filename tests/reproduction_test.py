@@ -1,6 +1,7 @@
 """Every generated case, reconstructed by every strategy at a small size, gives the mesh recorded
 in fixtures/reconstructions.sha256, byte for byte: a change that means to move no result (a
-refactor, a speed-up) proves it here.
+refactor, a speed-up) proves it here. The runs keep every fraction (--noise-floor 0): the
+analytic cases hold no solver haze, and the fixtures were recorded so.
 
 Usage: reproduction_test.py VAMIR [--record]   (--record rewrites the fixture file)
 """
@@ -29,7 +30,8 @@ def digests(vamir, workdir):
         run(vamir, "generate", case, "--res", str(res), "-o", fractions)
         for strategy in STRATEGIES:
             mesh = os.path.join(workdir, f"{case}-{strategy}.vtp")
-            run(vamir, "reconstruct", fractions, "--strategy", strategy, "-o", mesh)
+            run(vamir, "reconstruct", fractions, "--strategy", strategy, "--noise-floor", "0",
+                "-o", mesh)
             with open(mesh, "rb") as f:
                 yield f"{case} {res} {strategy}", hashlib.sha256(f.read()).hexdigest()
 

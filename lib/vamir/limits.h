@@ -23,9 +23,4 @@ inline constexpr std::int64_t max_mesh_points = std::int64_t(1) << 28;
 inline constexpr std::int64_t max_mesh_faces = std::int64_t(1) << 28;
 inline constexpr std::int64_t max_mesh_indices = std::int64_t(1) << 30;
 
-/// Validation tolerances (see validate.h): fractions below -negative_tolerance are rejected; sums
-/// further than sum_tolerance from 1 are rejected; smaller deviations are renormalized.
-inline constexpr double negative_tolerance = 1e-6;
-inline constexpr double sum_tolerance = 1e-4;
-
 }  // namespace vamir

@@ -4,6 +4,16 @@
 
 namespace vamir {
 
+ValidationReport& ValidationReport::operator+=(const ValidationReport& other) {
+  clipped_cells += other.clipped_cells;
+  renormalized_cells += other.renormalized_cells;
+  changed_cells += other.changed_cells;
+  max_outside = std::max(max_outside, other.max_outside);
+  max_sum_deviation = std::max(max_sum_deviation, other.max_sum_deviation);
+  max_change = std::max(max_change, other.max_change);
+  return *this;
+}
+
 ProblemSummary summarize(const Problem& problem) {
   ProblemSummary s;
   s.material_volumes.assign(problem.materials.size(), 0.0);

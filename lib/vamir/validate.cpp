@@ -1,6 +1,8 @@
 #include "vamir/validate.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "vamir/error.h"
@@ -36,9 +38,20 @@ std::string describe_cell(const Problem& problem, CellIndex c) {
   throw InputError(source + ": " + describe_cell(problem, c) + "; the rule is " + rule);
 }
 
-}  // namespace
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
 
-ValidationReport validate(Problem& problem, const std::string& source) {
+void check_options(const ValidationOptions& options) {
+  if (!(options.solver_tolerance >= 0 && options.solver_tolerance < 0.5))
+    throw UsageError("the solver tolerance is " + number_text(options.solver_tolerance) +
+                     "; the rule is 0 <= it < 0.5");
+}
+
+void check_shape(const Problem& problem, const std::string& source) {
   if (problem.fractions.cell_count() != problem.grid.cell_count())
     throw InputError(source + ": " + std::to_string(problem.fractions.cell_count()) +
                      " cells of fractions for a grid of " +
@@ -52,35 +65,68 @@ ValidationReport validate(Problem& problem, const std::string& source) {
       throw InputError(source + ": cell field '" + field.name + "' has " +
                        std::to_string(field.values.size()) + " values for " +
                        std::to_string(problem.grid.cell_count()) + " cells");
+}
 
+/// The rules on cell c's fractions as given; returns their sum.
+double checked_sum(const Problem& problem, CellIndex c, const std::string& source, double tol) {
+  double sum = 0;
+  for (const auto& e : problem.fractions.cell(c)) {
+    if (e.material < 0 || e.material >= problem.material_count())
+      reject(problem, c, source,
+             "material ids within the " + std::to_string(problem.material_count()) +
+                 " named materials");
+    if (!std::isfinite(e.fraction))
+      reject(problem, c, source, "finite fractions (no NaN or infinity)");
+    if (!(e.fraction >= -tol && e.fraction <= 1 + tol))
+      reject(problem, c, source,
+             "fractions >= 0 and <= 1 within the solver tolerance " + number_text(tol));
+    sum += e.fraction;
+  }
+  if (!(std::abs(sum - 1.0) <= tol))
+    reject(problem, c, source,
+           "fractions summing to 1 within the solver tolerance " + number_text(tol) +
+               " (they sum to " + number_text(sum) + ")");
+  return sum;
+}
+
+/// Clips a cell's fractions to [0, 1] and rescales them to sum 1 where they miss it by more than
+/// rounding; the old code's arithmetic (clip, then divide by the clipped sum) is kept exactly.
+void repair_cell(std::span<MaterialFraction> cell, double given_sum, ValidationReport& report) {
+  double clipped_sum = 0;
+  bool clipped = false;
+  for (const auto& e : cell) {
+    report.max_outside = std::max({report.max_outside, -e.fraction, e.fraction - 1});
+    clipped = clipped || e.fraction < 0 || e.fraction > 1;
+    clipped_sum += std::clamp(e.fraction, 0.0, 1.0);
+  }
+  report.max_sum_deviation = std::max(report.max_sum_deviation, std::abs(given_sum - 1));
+  const bool rescale = std::abs(clipped_sum - 1) > 4 * std::numeric_limits<double>::epsilon();
+  double change = 0;
+  for (auto& e : cell) {
+    double v = std::clamp(e.fraction, 0.0, 1.0);
+    if (rescale) v /= clipped_sum;
+    change = std::max(change, std::abs(v - e.fraction));
+    e.fraction = v;
+  }
+  report.clipped_cells += clipped;
+  report.renormalized_cells += rescale;
+  report.changed_cells += change > 0;
+  report.max_change = std::max(report.max_change, change);
+}
+
+}  // namespace
+
+ValidationReport validate(Problem& problem, const std::string& source,
+                          const ValidationOptions& options) {
+  check_options(options);
+  check_shape(problem, source);
   ValidationReport report;
   const CellIndex n = problem.grid.cell_count();
   for (CellIndex c = 0; c < n; ++c) {
-    auto cell = problem.fractions.cell(c);
-    double sum = 0;
-    for (auto& e : cell) {
-      if (e.material < 0 || e.material >= problem.material_count())
-        reject(problem, c, source, "material ids within the " +
-                                       std::to_string(problem.material_count()) + " named materials");
-      if (!std::isfinite(e.fraction)) reject(problem, c, source, "finite fractions (no NaN or infinity)");
-      if (e.fraction < -negative_tolerance)
-        reject(problem, c, source, "fractions >= 0 (tolerance " + std::to_string(negative_tolerance) + ")");
-      if (e.fraction < 0) e.fraction = 0;
-      sum += e.fraction;
-    }
-    const double deviation = std::abs(sum - 1.0);
-    if (!(deviation <= sum_tolerance)) {
-      std::ostringstream rule;
-      rule.precision(17);
-      rule << "fractions summing to 1 within " << sum_tolerance << " (they sum to " << sum << ")";
-      reject(problem, c, source, rule.str());
-    }
-    report.max_sum_deviation = std::max(report.max_sum_deviation, deviation);
-    if (deviation > 4 * std::numeric_limits<double>::epsilon()) {
-      for (auto& e : cell) e.fraction /= sum;
-      ++report.renormalized_cells;
-    }
+    const double sum = checked_sum(problem, c, source, options.solver_tolerance);
+    repair_cell(problem.fractions.cell(c), sum, report);
   }
+  problem.validation += report;
   return report;
 }
 

@@ -36,6 +36,7 @@ ParameterList echoed_parameters(int subdivisions, const Strategy& strategy) {
 }  // namespace
 
 ParameterList check_options(const ReconstructOptions& options) {
+  check_noise_floor(options.seed.noise_floor);
   return echoed_parameters(options.seed.subdivisions, *make_strategy(options));
 }
 
@@ -46,7 +47,12 @@ ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& 
   result.strategy = strategy->name();
   Stopwatch clock;
 
-  const Seed labels = seed(problem, options.seed);
+  // One cleaned problem for the Seed, the strategy and the second score.
+  const CleanedProblem cleaned = remove_haze(problem, options.seed.noise_floor);
+  result.noise_floor = cleaned.report;
+  SeedOptions seed_options = options.seed;
+  seed_options.noise_floor = 0;  // already applied
+  const Seed labels = seed(cleaned.problem, seed_options);
   result.subdivisions = labels.subdivisions;
   result.seed_statistics = labels.statistics;
   result.parameters = echoed_parameters(labels.subdivisions, *strategy);
@@ -54,7 +60,7 @@ ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& 
   throw_if_cancelled(options.cancel);
 
   StrategyResult evolved =
-      strategy->evolve(problem, labels, RunControl(options.progress, options.cancel));
+      strategy->evolve(cleaned.problem, labels, RunControl(options.progress, options.cancel));
   result.seconds.evolve = clock.lap();
   result.seconds.strategy = std::move(evolved.stage_seconds);
   result.iterations = evolved.iterations;
@@ -63,7 +69,9 @@ ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& 
   result.reconstruction.materials = problem.materials;
   throw_if_cancelled(options.cancel);
 
-  result.score = score(problem, result.reconstruction);
+  const RegionVolumes volumes = region_volumes(problem.grid, result.reconstruction);
+  result.score = score(problem, result.reconstruction, volumes);
+  result.cleaned_score = score(cleaned.problem, result.reconstruction, volumes);
   result.mean_normal_angle = mean_normal_angle(result.reconstruction);
   result.seed_mean_normal_angle = mean_normal_angle(seed_mesh(labels));
   result.seconds.score = clock.lap();

@@ -9,14 +9,15 @@
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 #include "vamir/strategy/strategy.h"
-#include "vamir/strategy/strategy.h"
+#include "vamir/topology/noise_floor.h"
 #include "vamir/topology/seed.h"
 
 namespace vamir::inline api {
 
 struct ReconstructOptions {
   std::string strategy = "explicit";  ///< a name of the registry
-  /// The Seed: D (subdivisions, the one place it is set), the Potts model's random seed.
+  /// The Seed: D (subdivisions, the one place it is set), the Potts model's random seed, the
+  /// noise floor (the haze below it is set aside for the Seed and the strategy alike).
   SeedOptions seed;
   /// The strategy's parameters; unset fields take the strategy's own defaults.
   EvolutionParameters evolution;
@@ -40,8 +41,14 @@ struct StageSeconds {
 struct ReconstructResult {
   std::string strategy;
   Reconstruction reconstruction;  ///< its materials named as the problem's
-  /// score(problem, reconstruction): every figure a report prints comes from here.
+  /// score(problem, reconstruction), against the fractions as given: every figure a report
+  /// prints comes from here or from cleaned_score.
   Score score;
+  /// score(cleaned problem, reconstruction), against the fractions without the haze the noise
+  /// floor set aside (what the Seed and the strategy worked from); equal to `score` when the
+  /// floor set nothing aside.
+  Score cleaned_score;
+  NoiseFloorReport noise_floor;       ///< what the noise floor set aside
   double mean_normal_angle = 0;       ///< of the output, radians (metric/score.h)
   double seed_mean_normal_angle = 0;  ///< of the blocky seed mesh, radians
   int subdivisions = 0;               ///< D of the Seed
@@ -53,12 +60,15 @@ struct ReconstructResult {
 };
 
 /// Fails fast on options that reconstruct would refuse: an unknown strategy name (the message
-/// lists the known ones) or parameter values the strategy rejects. Returns the parameters the
-/// run will echo (ReconstructResult::parameters), for progress displays.
+/// lists the known ones), parameter values the strategy rejects, or a noise floor outside
+/// [0, 0.5). Returns the parameters the run will echo (ReconstructResult::parameters), for
+/// progress displays.
 /// \throw UsageError
 ParameterList check_options(const ReconstructOptions& options);
 
-/// Seeds `problem`, evolves the Seed with the named strategy and scores the result.
+/// Sets aside the haze below options.seed.noise_floor (remove_haze), seeds the cleaned problem,
+/// evolves the Seed with the named strategy toward the cleaned fractions and scores the result
+/// against both the given and the cleaned fractions.
 /// Deterministic for given options whatever the thread count.
 /// \throw UsageError as check_options; Cancelled when options.cancel is set; whatever the
 /// strategy throws.

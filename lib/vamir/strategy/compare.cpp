@@ -32,7 +32,11 @@ Comparison compare_strategies(const Problem& problem, const StrategyRegistry& re
   Comparison comparison;
   auto start = std::chrono::steady_clock::now();
   throw_if_cancelled(options.cancel);
-  const Seed labels = seed(problem, options.seed);
+  const CleanedProblem cleaned = remove_haze(problem, options.seed.noise_floor);
+  comparison.noise_floor = cleaned.report;
+  SeedOptions seed_options = options.seed;
+  seed_options.noise_floor = 0;  // already applied
+  const Seed labels = seed(cleaned.problem, seed_options);
   comparison.seed_seconds = seconds_since(start);
   comparison.subdivisions = labels.subdivisions;
   comparison.seed_statistics = labels.statistics;
@@ -45,12 +49,15 @@ Comparison compare_strategies(const Problem& problem, const StrategyRegistry& re
     row.parameters = {{"D", labels.subdivisions}};
     for (const auto& parameter : strategy->parameters()) row.parameters.push_back(parameter);
     start = std::chrono::steady_clock::now();
-    StrategyResult result = strategy->evolve(problem, labels, RunControl({}, options.cancel));
+    StrategyResult result =
+        strategy->evolve(cleaned.problem, labels, RunControl({}, options.cancel));
     row.seconds = seconds_since(start);
     row.iterations = result.iterations;
     Reconstruction& mesh = result.reconstruction;
     if (mesh.materials.empty()) mesh.materials = problem.materials;
-    row.score = score(problem, mesh);
+    const RegionVolumes volumes = region_volumes(problem.grid, mesh);
+    row.score = score(problem, mesh, volumes);
+    row.cleaned_score = score(cleaned.problem, mesh, volumes);
     row.mean_normal_angle = mean_normal_angle(mesh);
     row.interface_mismatch = interface_mismatch(mesh, problem.grid);
     if (options.keep_meshes == KeepMeshes::yes) row.reconstruction = std::move(mesh);

@@ -3,6 +3,7 @@ add_library(vamir_topology STATIC
   case_table.cpp
   discrete_boundary.cpp
   marching.cpp
+  noise_floor.cpp
   seed.cpp
   seed_mesh.cpp
   subcell_placement.cpp

@@ -4,10 +4,11 @@
 
 #include <sstream>
 
+#include "vamir/error.h"
 #include "vamir/topology/case_table.h"
 #include "vamir/topology/discrete_boundary.h"
-#include "vamir/error.h"
 #include "vamir/topology/marching.h"
+#include "vamir/topology/noise_floor.h"
 #include "vamir/topology/vertex_labels.h"
 
 namespace vamir::inline topology {
@@ -27,6 +28,7 @@ void check_options(const SeedOptions& options) {
     msg << "The Potts sweep cap is " << options.max_sweeps << "; it must be 0 or more.";
     throw UsageError(msg.str());
   }
+  check_noise_floor(options.noise_floor);
 }
 
 /// Section 3.1, the boundary method: pure cells are whole, so a face between pure cells of
@@ -92,10 +94,8 @@ void rule_based_marching(const Problem& problem, const std::vector<CellIndex>& m
     }
 }
 
-}  // namespace
-
-Seed seed(const Problem& problem, const SeedOptions& options) {
-  check_options(options);
+/// The pipeline on fractions the noise floor has already been applied to.
+Seed seed_of_clean(const Problem& problem, const SeedOptions& options) {
   Seed result;
   result.grid = problem.grid;
   result.subdivisions = options.subdivisions;
@@ -112,6 +112,14 @@ Seed seed(const Problem& problem, const SeedOptions& options) {
   st.potts_energy = discrete.energy;
   st.dropped_slivers = discrete.dropped_slivers;
   return result;
+}
+
+}  // namespace
+
+Seed seed(const Problem& problem, const SeedOptions& options) {
+  check_options(options);
+  if (options.noise_floor == 0) return seed_of_clean(problem, options);
+  return seed_of_clean(remove_haze(problem, options.noise_floor).problem, options);
 }
 
 }  // namespace vamir::topology

@@ -1,0 +1,84 @@
+// The corpus of solver runs (data/corpus): every file is read within the solver tolerance, and
+// the noise floor takes the speck regions out of interFoam's haze.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "vamir/analysis/region_surfaces.h"
+#include "vamir/api/problem_files.h"
+#include "vamir/api/reconstruct.h"
+#include "vamir/validate.h"
+
+using namespace vamir;
+
+namespace {
+
+const std::filesystem::path corpus = VAMIR_CORPUS_DIR;
+
+std::vector<std::string> corpus_files() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(corpus))
+    if (entry.path().extension() == ".vti") names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param.substr(0, info.param.size() - 4);
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+MaterialId material_named(const Problem& problem, const std::string& name) {
+  for (int m = 0; m < problem.material_count(); ++m)
+    if (problem.materials[m] == name) return m;
+  ADD_FAILURE() << "no material " << name;
+  return 0;
+}
+
+class CorpusFile : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST(Corpus, HoldsTheBundledRuns) { EXPECT_EQ(corpus_files().size(), 13u); }
+
+TEST_P(CorpusFile, IsReadWithinTheSolverTolerance) {
+  const Problem p = read_problem((corpus / GetParam()).string());
+  const ValidationReport& r = p.validation;
+  EXPECT_LT(r.max_outside, ValidationOptions{}.solver_tolerance);
+  EXPECT_LT(r.max_sum_deviation, ValidationOptions{}.solver_tolerance);
+  EXPECT_LT(r.max_change, ValidationOptions{}.solver_tolerance);
+  // The OpenFOAM runs write alpha below 0 (README statistics); Gerris keeps T within [0, 1].
+  const bool openfoam = GetParam().starts_with("dambreak");
+  EXPECT_EQ(r.clipped_cells > 0, openfoam);
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c) {
+    double sum = 0;
+    for (const auto& e : p.fractions.cell(c)) {
+      ASSERT_GE(e.fraction, 0.0);
+      ASSERT_LE(e.fraction, 1.0);
+      sum += e.fraction;
+    }
+    ASSERT_NEAR(sum, 1.0, 4 * std::numeric_limits<double>::epsilon()) << "cell " << c;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Every, CorpusFile, ::testing::ValuesIn(corpus_files()), test_name);
+
+TEST(Corpus, TheNoiseFloorTakesTheSpecksOutOfTheDamBreak) {
+  const Problem p = read_problem((corpus / "dambreak-N96-t0.8.vti").string());
+  const MaterialId water = material_named(p, "water");
+  ReconstructOptions options;
+  options.seed.noise_floor = 0;
+  const ReconstructResult kept = reconstruct(p, options);
+  const ReconstructResult cleaned = reconstruct(p);
+  const int kept_pieces = analysis::region_components(kept.reconstruction, water).solid_components;
+  const int pieces = analysis::region_components(cleaned.reconstruction, water).solid_components;
+  EXPECT_LT(pieces, kept_pieces / 2) << kept_pieces << " pieces without the floor";
+  EXPECT_GT(cleaned.noise_floor.cleaned_cells, 0);
+  EXPECT_GT(cleaned.noise_floor.set_aside[std::size_t(water)], 0.0);
+  EXPECT_EQ(cleaned.score.open_edges, 0);
+}
