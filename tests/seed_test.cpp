@@ -12,6 +12,7 @@
 #include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
 #include "vamir/topology/marching.h"
+#include "vamir/topology/noise_floor.h"
 
 using namespace vamir;
 using namespace vamir::testing;
@@ -49,8 +50,10 @@ void expect_components(const Seed& seed, const std::vector<int>& expected) {
     EXPECT_EQ(components(image, MaterialId(m)), expected[m]) << "material " << m;
 }
 
-/// The statistics add up and every stage is consistent with the cell's data.
-void expect_consistent(const Problem& problem, const Seed& seed) {
+/// The statistics add up and every stage is consistent with the cell's data as the Seed saw it:
+/// the fractions without the haze below the default noise floor.
+void expect_consistent(const Problem& given, const Seed& seed) {
+  const Problem problem = remove_haze(given, SeedOptions{}.noise_floor).problem;
   const SeedStatistics& st = seed.statistics;
   EXPECT_EQ(st.marching_cells + st.discrete_cells, st.mixed_cells);
   EXPECT_EQ(st.unlabeled_vertex_cells + st.residual_material_cells + st.ambiguous_cells,

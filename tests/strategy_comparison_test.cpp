@@ -53,7 +53,9 @@ TEST(StrategyComparison, BothRowsAreScoredByTheOneMetric) {
     EXPECT_EQ(row.score.partition_defect, s.partition_defect) << row.strategy;
     EXPECT_EQ(row.score.cell_error, s.cell_error) << row.strategy;
     EXPECT_EQ(row.mean_normal_angle, mean_normal_angle(row.reconstruction)) << row.strategy;
-    EXPECT_EQ(row.score.mixed_cells, comparison.seed_statistics.mixed_cells) << row.strategy;
+    // The Seed's mixed cells are those of the fractions without the haze.
+    EXPECT_EQ(row.cleaned_score.mixed_cells, comparison.seed_statistics.mixed_cells)
+        << row.strategy;
     EXPECT_EQ(row.score.open_edges, 0) << row.strategy;
     EXPECT_LT(row.score.partition_defect, 1e-9) << row.strategy;
     EXPECT_LT(row.score.e_mixed, 0.01) << row.strategy;  // the 1%
