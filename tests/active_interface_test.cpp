@@ -227,7 +227,8 @@ Problem crop(const Problem& problem, int first, int count) {
 // (facing down into the ground), and the interface must be far smoother than the staircase.
 TEST(ActiveInterface, FlatCellsGiveNoOverhangs) {
   const Problem problem = crop(generate_case("heightfield", {.resolution = 256}), 96, 32);
-  const Reconstruction start = seed_mesh(seed(problem));
+  // Exact fractions: every one is kept, so the seed and the evolution see the same ones.
+  const Reconstruction start = seed_mesh(seed(problem, {.noise_floor = 0}));
   const ActiveInterfaceResult r = evolve_active_interface(problem, start);
   EXPECT_EQ(r.smoothing_sweeps, 30);  // aspect ratio about 3: 3 x 9, capped
   const MaterialId ground = 1;

@@ -342,14 +342,18 @@ TEST(Compare, EveryRowIsScoredByTheOneMetric) {
     EXPECT_EQ(row.score.cell_error, s.cell_error) << row.strategy;
     EXPECT_EQ(row.mean_normal_angle, mean_normal_angle(row.reconstruction)) << row.strategy;
     EXPECT_EQ(row.interface_mismatch, interface_mismatch(row.reconstruction, p.grid));
-    EXPECT_EQ(row.score.mixed_cells, comparison.seed_statistics.mixed_cells) << row.strategy;
+    // The Seed's mixed cells are those of the fractions without the haze.
+    EXPECT_EQ(row.cleaned_score.mixed_cells, comparison.seed_statistics.mixed_cells)
+        << row.strategy;
   }
   // The figures separate the methods as the paper's section 6 says.
   const auto row = [&](const std::string& name) {
     return *std::find_if(comparison.rows.begin(), comparison.rows.end(),
                          [&](const ComparisonRow& r) { return r.strategy == name; });
   };
-  EXPECT_LT(row("plic").score.e_max, 1e-9);
+  // PLIC matches every cell of the fractions it worked from, those without the haze.
+  EXPECT_LT(row("plic").cleaned_score.e_max, 1e-9);
+  EXPECT_LE(row("plic").score.e_max, comparison.noise_floor.largest_set_aside + 1e-9);
   EXPECT_GT(row("plic").interface_mismatch, 0);
   EXPECT_EQ(row("isosurface").score.open_edges, 0);
   EXPECT_GT(row("isosurface").score.e_mixed, row("explicit").score.e_mixed);
