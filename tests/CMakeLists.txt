@@ -96,3 +96,9 @@ if(TARGET vamir_python)
   set_tests_properties(python_test PROPERTIES LABELS e2e TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>;VAMIR_CLI=$<TARGET_FILE:vamir>")
 endif()
+
+# Solver output: the tolerance of validation, the noise floor, and the corpus of solver runs.
+vamir_test(validate_test vamir::vamir)
+vamir_test(noise_floor_test vamir::vamir)
+vamir_test(corpus_test vamir::vamir)
+target_compile_definitions(corpus_test PRIVATE VAMIR_CORPUS_DIR="${PROJECT_SOURCE_DIR}/data/corpus")
