@@ -13,30 +13,6 @@
 namespace vamir::inline api {
 namespace {
 
-// The cap on the smoothing-only sweeps, as evolve_active_interface applies it.
-constexpr int max_smoothing_sweeps = 30;
-
-// Mean over the mixed cells of the longest over the shortest cell width (1 on cubic cells): the
-// factor evolve_active_interface squares to scale its smoothing-only sweeps (active_interface.h,
-// ActiveInterfaceOptions::smoothing_sweeps).
-double mean_mixed_aspect(const Problem& problem) {
-  const Grid& grid = problem.grid;
-  double sum = 0;
-  std::int64_t mixed = 0;
-  for (CellIndex c = 0; c < grid.cell_count(); ++c) {
-    if (!is_mixed(problem.fractions.cell(c))) continue;
-    const CellCoord cell = grid.coord(c);
-    double shortest = 1e300, longest = 0;
-    for (int a = 0; a < grid.dimension; ++a) {
-      shortest = std::min(shortest, grid.width(a, cell[a]));
-      longest = std::max(longest, grid.width(a, cell[a]));
-    }
-    sum += longest / shortest;
-    ++mixed;
-  }
-  return mixed > 0 ? sum / double(mixed) : 1.0;
-}
-
 // One strategy's state behind the common stepping calls.
 class Stepper {
  public:
@@ -59,15 +35,11 @@ class ExplicitStepper : public Stepper {
     interface_ = std::make_unique<mesh::ActiveInterface>(*problem_, seed_mesh(seed), options_);
   }
 
-  int smoothing_sweeps() const {
-    const double aspect = mean_mixed_aspect(*problem_);
-    return int(std::lround(
-        std::min(double(max_smoothing_sweeps), options_.smoothing_sweeps * aspect * aspect)));
-  }
+  int smoothing_sweeps() const { return mesh::smoothing_only_sweeps(*problem_, options_); }
 
   void step(double alpha, double beta, const RunControl& control) override {
     if (pending_pass_) structural_pass(control);
-    if (coarsening() && steps_ == options_.coarsen_after) coarsen_fully(control);
+    if (coarsening() && steps_ == options_.coarsen_after) mesh::coarsen_fully(*interface_, control);
     interface_->sweep(alpha, beta);
     ++steps_;
     pending_pass_ = steps_ % options_.subdivision_interval == 0;
@@ -97,17 +69,6 @@ class ExplicitStepper : public Stepper {
     interface_->subdivide();
     control.check();
     pending_pass_ = false;
-  }
-
-  // Coarsening passes until one merges fewer than 1% of the vertices, as the explicit strategy
-  // coarsens the blocky seed mesh before its first sweep.
-  void coarsen_fully(const RunControl& control) {
-    constexpr int max_passes = 8;
-    for (int pass = 0; pass < max_passes; ++pass) {
-      const std::size_t before = interface_->mesh().points.size();
-      if (interface_->coarsen() * 100 < int(before)) break;
-      control.check();
-    }
   }
 
   std::shared_ptr<const Problem> problem_;

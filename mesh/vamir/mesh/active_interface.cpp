@@ -88,7 +88,14 @@ double mean_mixed_aspect(const Problem& problem) {
   return mixed > 0 ? sum / double(mixed) : 1.0;
 }
 
-// Coarsening passes until one merges fewer than 1% of the vertices.
+}  // namespace
+
+int smoothing_only_sweeps(const Problem& problem, const ActiveInterfaceOptions& options) {
+  const double aspect = mean_mixed_aspect(problem);
+  return int(std::lround(
+      std::min(double(max_smoothing_sweeps), options.smoothing_sweeps * aspect * aspect)));
+}
+
 void coarsen_fully(ActiveInterface& interface, const RunControl& control) {
   constexpr int max_passes = 8;
   for (int pass = 0; pass < max_passes; ++pass) {
@@ -97,6 +104,8 @@ void coarsen_fully(ActiveInterface& interface, const RunControl& control) {
     control.check();
   }
 }
+
+namespace {
 
 }  // namespace
 
@@ -114,9 +123,7 @@ ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruc
                              options.alpha, options.beta, interface.error());
   const bool coarsening = problem.grid.dimension == 3 && options.coarsening > 0;
   const double tolerance = problem.grid.dimension == 3 ? options.tolerance : options.tolerance_2d;
-  const double aspect = mean_mixed_aspect(problem);
-  result.smoothing_sweeps = int(std::lround(
-      std::min(double(max_smoothing_sweeps), options.smoothing_sweeps * aspect * aspect)));
+  result.smoothing_sweeps = smoothing_only_sweeps(problem, options);
   while (interface.sweeps() < options.max_sweeps && schedule.best() > tolerance) {
     if (coarsening && interface.sweeps() == options.coarsen_after)
       coarsen_fully(interface, control);

@@ -178,6 +178,16 @@ struct ActiveInterfaceResult {
   std::int64_t attempted = 0, accepted = 0;
 };
 
+/// The smoothing-only sweeps evolve_active_interface runs before the volume force:
+/// options.smoothing_sweeps times the mixed cells' mean squared aspect ratio (longest over
+/// shortest cell width), rounded, at most 30.
+int smoothing_only_sweeps(const Problem& problem, const ActiveInterfaceOptions& options);
+
+/// Coarsening passes until one merges fewer than 1% of the vertices (at most 8), as
+/// evolve_active_interface coarsens the blocky seed mesh before its first sweep; `control` is
+/// checked after every pass.
+void coarsen_fully(ActiveInterface& interface, const RunControl& control = {});
+
 /// Evolves `seed_mesh` until the bookkeeping E reaches options.tolerance (2D: tolerance_2d), the
 /// weights have been annealed max_anneals times (strategy/annealing.h), or max_sweeps sweeps have
 /// run; `control` gets each sweep's E and may cancel the run.
