@@ -105,10 +105,6 @@ void coarsen_fully(ActiveInterface& interface, const RunControl& control) {
   }
 }
 
-namespace {
-
-}  // namespace
-
 ActiveInterfaceResult evolve_active_interface(const Problem& problem, Reconstruction seed_mesh,
                                               const ActiveInterfaceOptions& options,
                                               const RunControl& control) {
