@@ -1,26 +1,13 @@
 #include "vamir/api/reconstruct.h"
 
-#include <chrono>
 #include <memory>
 
 #include "vamir/api/registry.h"
+#include "vamir/stopwatch.h"
 #include "vamir/topology/seed_mesh.h"
 
 namespace vamir::inline api {
 namespace {
-
-class Stopwatch {
- public:
-  double lap() {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-    return seconds;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
-};
 
 std::unique_ptr<Strategy> make_strategy(const ReconstructOptions& options) {
   if (options.registry) return options.registry->create(options.strategy, options.evolution);
