@@ -74,7 +74,8 @@ TEST(Corpus, TheNoiseFloorTakesTheSpecksOutOfTheDamBreak) {
   ReconstructOptions options;
   options.seed.noise_floor = 0;
   const ReconstructResult kept = reconstruct(p, options);
-  const ReconstructResult cleaned = reconstruct(p);
+  options.seed.noise_floor = 1e-3;
+  const ReconstructResult cleaned = reconstruct(p, options);
   const int kept_pieces = analysis::region_components(kept.reconstruction, water).solid_components;
   const int pieces = analysis::region_components(cleaned.reconstruction, water).solid_components;
   EXPECT_LT(pieces, kept_pieces / 2) << kept_pieces << " pieces without the floor";

@@ -105,7 +105,7 @@ TEST(NoiseFloor, HazeGetsNoSubcellsInTheSeed) {
   const CellIndex c = p.grid.index({10, 10, 0});
   const Seed kept = seed(p, {.noise_floor = 0});
   ASSERT_GE(kept.subcell_offset[c], 0);  // the at-least-one rule gives the haze a subcell
-  const Seed cleaned = seed(p);
+  const Seed cleaned = seed(p, {.noise_floor = 1e-3});
   EXPECT_LT(cleaned.subcell_offset[c], 0);
   EXPECT_EQ(cleaned.cell_material[c], 0);
   EXPECT_EQ(cleaned.statistics.mixed_cells, kept.statistics.mixed_cells - 1);
@@ -120,7 +120,8 @@ TEST(NoiseFloor, HazeGrowsNoSpeckRegion) {
   EXPECT_EQ(kept.noise_floor.cleaned_cells, 0);
   EXPECT_EQ(kept.cleaned_score.e_mixed, kept.score.e_mixed);
 
-  const ReconstructResult cleaned = reconstruct(p);
+  options.seed.noise_floor = 1e-3;
+  const ReconstructResult cleaned = reconstruct(p, options);
   EXPECT_EQ(pieces(cleaned.reconstruction, 1), 1);
   EXPECT_EQ(cleaned.noise_floor.cleaned_cells, 1);
   EXPECT_NEAR(cleaned.noise_floor.set_aside[1], haze * p.grid.cell_volume(0), 1e-15);

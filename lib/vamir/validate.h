@@ -16,12 +16,12 @@ namespace vamir {
 
 struct ValidationOptions {
   /// How far a fraction may lie outside [0, 1], and a cell's sum from 1, before the problem is
-  /// refused. 1e-3 is 11 times the largest deviation of the corpus (9.0e-5 above: 1e-4 would
-  /// leave 10% to spare, and MULES's bound is not tied to the mesh), the value the OpenFOAM
-  /// reader accepts (openfoam/cleanup.h), so a case and its converted file pass alike, yet small
-  /// enough to refuse fields that are not volume fractions (percentages, a level set, a corrupt
-  /// file) and sums off by a visible part of a cell. Must be in [0, 0.5).
-  double solver_tolerance = 1e-3;
+  /// refused. 5e-4 is 5.5 times the largest deviation of the corpus (9.0e-5 above: 1e-4 would
+  /// leave 10% to spare, and MULES's bound is not tied to the mesh), yet small enough to refuse
+  /// fields that are not volume fractions (percentages, a level set, a corrupt file) and sums off
+  /// by 1e-3 of a cell, a mistake rather than rounding. (The OpenFOAM reader cleans a case's
+  /// fields within its own 1e-3 first, openfoam/cleanup.h.) Must be in [0, 0.5).
+  double solver_tolerance = 5e-4;
 };
 
 /// Checks and repairs `problem` in place. Rules: there is one fraction list per cell; material
