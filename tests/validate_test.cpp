@@ -97,14 +97,14 @@ TEST(SolverTolerance, BeyondTheToleranceIsRefusedNamingFileCellAndRule) {
   const double beyond = 1.5 * tolerance;
   const std::string negative = rejection(problem_with(1 + beyond, -beyond));
   EXPECT_NE(negative.find("run.vti: cell 1 (i=1, j=0)"), std::string::npos) << negative;
-  EXPECT_NE(negative.find("fractions >= 0 and <= 1 within the solver tolerance 0.001"),
+  EXPECT_NE(negative.find("fractions >= 0 and <= 1 within the solver tolerance 0.0005"),
             std::string::npos)
       << negative;
   EXPECT_EQ(negative.find('\n'), std::string::npos);
   EXPECT_NE(rejection(problem_with(1 + beyond, 0)).find("<= 1 within"), std::string::npos);
   const std::string sum = rejection(problem_with(0.25, 0.75 + beyond));
   EXPECT_NE(sum.find("cell 1 (i=1, j=0)"), std::string::npos) << sum;
-  EXPECT_NE(sum.find("summing to 1 within the solver tolerance 0.001 (they sum to 1.0015"),
+  EXPECT_NE(sum.find("summing to 1 within the solver tolerance 0.0005 (they sum to 1.0007"),
             std::string::npos)
       << sum;
 }

@@ -45,6 +45,13 @@ std::string number_text(double v) {
   return s.str();
 }
 
+// A tolerance as it was written (0.0005, not 0.00050000000000000001).
+std::string tolerance_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 void check_options(const ValidationOptions& options) {
   if (!(options.solver_tolerance >= 0 && options.solver_tolerance < 0.5))
     throw UsageError("the solver tolerance is " + number_text(options.solver_tolerance) +
@@ -79,12 +86,12 @@ double checked_sum(const Problem& problem, CellIndex c, const std::string& sourc
       reject(problem, c, source, "finite fractions (no NaN or infinity)");
     if (!(e.fraction >= -tol && e.fraction <= 1 + tol))
       reject(problem, c, source,
-             "fractions >= 0 and <= 1 within the solver tolerance " + number_text(tol));
+             "fractions >= 0 and <= 1 within the solver tolerance " + tolerance_text(tol));
     sum += e.fraction;
   }
   if (!(std::abs(sum - 1.0) <= tol))
     reject(problem, c, source,
-           "fractions summing to 1 within the solver tolerance " + number_text(tol) +
+           "fractions summing to 1 within the solver tolerance " + tolerance_text(tol) +
                " (they sum to " + number_text(sum) + ")");
   return sum;
 }

@@ -72,8 +72,9 @@ def test_negative_names_cell_and_rule():
 
 def test_sum_off_by_1e3_names_cell_and_rule():
     f = two_materials()
-    f[1, 3, 4, 5] += 1e-3
-    expect_rule(f, "(i=5, j=4, k=3)", "the rule is fractions summing to 1")
+    k, j, i = np.argwhere(f[1] > 0.5)[0]  # off by 1e-3 but inside [0, 1]
+    f[1, k, j, i] -= 1e-3
+    expect_rule(f, f"(i={i}, j={j}, k={k})", "the rule is fractions summing to 1")
 
 
 def test_wrong_shapes():
