@@ -45,10 +45,12 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
   j["seed"] = {{"subdivisions", c.subdivisions},      {"mixed_cells", st.mixed_cells},
                {"marching_cells", st.marching_cells}, {"discrete_cells", st.discrete_cells},
                {"potts_sweeps", st.potts_sweeps},     {"seconds", c.seed_seconds}};
+  j["noise_floor"] = noise_floor_json(problem, c.noise_floor);
   j["strategies"] = nlohmann::json::array();
   for (const ComparisonRow& row : c.rows) {
     nlohmann::json r = score_json(problem, row.score);
     r["name"] = row.strategy;
+    r["cleaned"] = cleaned_score_json(row.cleaned_score);
     r["mean_normal_angle"] = row.mean_normal_angle;
     r["interface_mismatch"] = row.interface_mismatch;
     r["seconds"] = row.seconds;
