@@ -93,11 +93,20 @@ void run_info(const InfoArguments& args) {
   const ProblemSummary s = summarize(read.problem);
   if (args.json) {
     nlohmann::json j = info_json(read.problem, s);
+    const ValidationReport& v = read.problem.validation;
+    j["validation"] = {{"changed_cells", v.changed_cells},
+                       {"clipped_cells", v.clipped_cells},
+                       {"renormalized_cells", v.renormalized_cells},
+                       {"max_change", v.max_change}};
     if (read.cleanup) j["openfoam"] = cleanup_json(read);
     std::cout << std::setw(2) << j << "\n";
     return;
   }
   print_text(args.path, read.problem, s);
+  const ValidationReport& v = read.problem.validation;
+  std::cout << std::setprecision(3) << "  repaired within the solver tolerance: " << v.changed_cells
+            << " cells (" << v.clipped_cells << " clipped, " << v.renormalized_cells
+            << " renormalized), by at most " << v.max_change << "\n";
   if (read.cleanup) print_case(read);
 }
 
