@@ -86,6 +86,13 @@ add_test(NAME vtk_polydata_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_polydata_readback_test.py $<TARGET_FILE:reconstruction_io_tool>)
 set_tests_properties(vtk_polydata_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# VTK's vtkYoungsMaterialInterface given Youngs normals on a corpus file and on straight
+# interfaces: pieces in every mixed cell, on the right side, scored by vamir's metric.
+add_test(NAME vtk_youngs_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/vtk_youngs_bench.py $<TARGET_FILE:vamir>
+          ${PROJECT_SOURCE_DIR}/data/corpus --quick dambreak-N96-t0.8.vti)
+set_tests_properties(vtk_youngs_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 add_subdirectory(openfoam)
 add_subdirectory(bench)
 
