@@ -6,6 +6,9 @@ The filter computes no normals and takes any cells: it must be given
   quad; the hexahedron's bottom quad, then its top): the implicit cells of an image are
   VTK_PIXEL / VTK_VOXEL, whose point order it does not expect;
 - per material a cell array of its fraction and a 3-component cell array of its interface normal.
+The fractions given are those vamir reads and cuts (Problem.repaired: the solver's values a
+little outside [0, 1] clipped, sums rescaled to 1), so that both cut the same numbers; with
+the values as written the normals differ where a neighbour was clipped.
 The normal given here is vamir's PLIC normal (lib/vamir/baselines/plic.h): minus the Youngs
 gradient of the fraction, the 2^dim corner gradients of the 3^dim neighbourhood (the nearest
 cell standing in outside the domain) averaged, i.e. the 1-2-1 weighted stencil on a uniform
@@ -37,7 +40,7 @@ class Problem:
 
     def __init__(self, names, fractions, cells, spacing, origin):
         self.names = list(names)
-        self.fractions = np.asarray(fractions, dtype=float)  # (materials, cells), as given
+        self.fractions = np.asarray(fractions, dtype=float)  # (materials, cells)
         self.cells = tuple(int(n) for n in cells)            # (nx, ny, nz); nz = 1 in 2D
         self.dim = 3 if self.cells[2] > 1 else 2
         self.spacing = tuple(float(h) for h in spacing)
@@ -68,7 +71,8 @@ class Problem:
 
 
 def read_vti(path):
-    """A corpus file: VTK XML ImageData with one cell array vf_<material> per material."""
+    """A corpus file (VTK XML ImageData with one cell array vf_<material> per material), its
+    fractions repaired as vamir's readers repair them (Problem.repaired)."""
     reader = vtk.vtkXMLImageDataReader()
     reader.SetFileName(path)
     reader.Update()
@@ -84,7 +88,9 @@ def read_vti(path):
             fractions.append(ns.vtk_to_numpy(data.GetArray(a)).astype(float))
     spacing = image.GetSpacing()
     origin = [image.GetOrigin()[a] + extent[2 * a] * spacing[a] for a in range(3)]
-    return Problem(names, fractions, cells, spacing, origin)
+    problem = Problem(names, fractions, cells, spacing, origin)
+    problem.fractions = problem.repaired()
+    return problem
 
 
 def youngs_normals(problem, m):
@@ -92,11 +98,10 @@ def youngs_normals(problem, m):
     vamir's PLIC computes it; an array (cells, 3) of x, y, z components."""
     dim = problem.dim
     f = np.pad(problem.grid(m), 1, mode="edge")  # the nearest cell outside the domain
-    inner = [n for n in reversed(problem.cells[:dim])]  # numpy axis order: (k,) j, i
-    axis_of = {a: dim - 1 - a for a in range(dim)}       # x -> last numpy axis
+    inner = list(reversed(problem.cells[:dim]))  # numpy axis order: (k,) j, i
     gradient = []
     for a in range(dim):
-        ax = axis_of[a]
+        ax = dim - 1 - a  # x is the last numpy axis
         # The gradient at each node from the 2^dim cells around it.
         node = 0.0
         for o in itertools.product((0, 1), repeat=dim):
@@ -158,7 +163,8 @@ def add_cell_array(grid, name, values, array_type=None):
 
 
 def youngs_filter(problem, fraction_range=CUT_ALL):
-    """The filter over the problem's lattice with fractions (as given) and Youngs normals."""
+    """The filter over the problem's lattice with the problem's fractions and Youngs normals
+    (read_vti gives the repaired fractions)."""
     grid = lattice_grid(problem)
     add_cell_array(grid, "cell_id", np.arange(problem.cell_count, dtype=np.int64),
                    vtk.VTK_ID_TYPE)

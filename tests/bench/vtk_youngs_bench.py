@@ -5,11 +5,11 @@
     tests/bench/vtk_youngs_bench.py VAMIR CORPUS_DIR --quick FILE.vti
 
 For every CORPUS_DIR/*.vti (or the --quick file) it builds what the filter needs (vtk_youngs.py:
-explicit quads / hexahedra, each material's fraction as written and its Youngs normal), times
-the filter's Update() (best of 3, wall seconds; the numpy set-up of grid and normals timed on
-its own), and scores the filter's output with vamir's exact metric: each material's pieces
-written as one closed, outward-oriented region file and read by `vamir score FILE --region
-MATERIAL=REGION ...`. The same figures are also computed here from the pieces' own areas and
+explicit quads / hexahedra, each material's fraction as vamir reads it and its Youngs normal),
+runs the filter with the fraction range vtk_youngs.CUT_ALL, timing Update() (best of 3, wall
+seconds; the numpy set-up of grid and normals timed on its own), and once with VTK's default
+range, and scores each output with vamir's exact metric: each material's pieces written as one
+closed, outward-oriented region file and read by `vamir score FILE --region MATERIAL=REGION`. The same figures are also computed here from the pieces' own areas and
 tetrahedra (the "own" columns of the JSON), and the two must agree. It then times `vamir
 reconstruct FILE --strategy plic` and `--strategy explicit --noise-floor 1e-3` (the strategy's
 seconds from the --report JSON, and the wall time of the whole command) and prints a Markdown
@@ -23,6 +23,9 @@ file whose JSON exists is not run again. --picture draws VTK's pieces of the fir
 - volumes: each such piece holds the material's fraction to 1e-9 of the cell;
 - vamir's metric on the region files equals the figures computed here (E, e_max to 1e-12),
   with 0 open edges;
+- 2D: in every cell both cut for exactly two materials, VTK's interface segment is the one of
+  vamir's PLIC (`vamir reconstruct --strategy plic`) to 1e-6 cells: the same normals, order and
+  side;
 - straight interfaces made here (x = 2.3 and x + y = 7.4 in 2D, z = 2.4 in 3D): the pieces cut
   the cells exactly there, to 1e-9.
 """
@@ -181,6 +184,69 @@ def check_corpus_file(result, problem, pieces):
           f"miss {worst:.3g}; E {score['e_mixed']:.3g}, e_max {score['e_max']:.3g}")
 
 
+def plic_interfaces(path, problem):
+    """Per cell, the 2D interface segment of vamir's PLIC output (faces with a material on both
+    sides), for the cells holding exactly one; a dict cell -> (2, 2) endpoints."""
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    poly = reader.GetOutput()
+    points = vy.ns.vtk_to_numpy(poly.GetPoints().GetData())[:, :2]
+    lines = vy.ns.vtk_to_numpy(poly.GetLines().GetConnectivityArray()).reshape(-1, 2)
+    data = poly.GetCellData()
+    front, back = (vy.ns.vtk_to_numpy(data.GetArray(a)) for a in ("front_material",
+                                                                   "back_material"))
+    segments = points[lines[(front >= 0) & (back >= 0)]]
+    ij = np.floor((segments.mean(axis=1) - problem.origin[:2]) / problem.spacing[:2]).astype(int)
+    return unique_per_cell(segments, ij[:, 0] + problem.cells[0] * ij[:, 1])
+
+
+def vtk_interfaces(piece, problem):
+    """The same for VTK's pieces of one material: the polygon edges inside their cell."""
+    conn, offsets, source = piece.polygons
+    nxt = np.arange(1, len(conn) + 1)
+    nxt[offsets[1:] - 1] = offsets[:-1]
+    segments = np.stack([piece.points[conn, :2], piece.points[conn[nxt], :2]], axis=1)
+    cell = np.repeat(source, np.diff(offsets))
+    nx = problem.cells[0]
+    local = ((segments.mean(axis=1) - problem.origin[:2]) / problem.spacing[:2]
+             - np.stack([cell % nx, cell // nx], axis=1))
+    inside = ((local > 1e-9) & (local < 1 - 1e-9)).all(axis=1)
+    return unique_per_cell(segments[inside], cell[inside])
+
+
+def unique_per_cell(segments, cells):
+    cell, count = np.unique(cells, return_counts=True)
+    single = set(cell[count == 1].tolist())
+    return {int(c): s for c, s in zip(cells, segments) if int(c) in single}
+
+
+def check_against_plic(result, problem, pieces, workdir):
+    """2D: in every cell both cut for two materials, VTK's interface is vamir's PLIC's."""
+    name = result["file"]
+    f = problem.fractions
+    lo, hi = vy.CUT_ALL
+    two = ((f > lo) & (f < hi)).sum(axis=0) == 2
+    two &= (f > 0).sum(axis=0) == 2
+    ours = plic_interfaces(os.path.join(workdir, "plic.vtp"), problem)
+    theirs = {}
+    for piece in pieces:  # both pieces of a two-material cell hold its interface
+        if piece.polygons is not None:
+            for c, segment in vtk_interfaces(piece, problem).items():
+                theirs.setdefault(c, segment)
+    cells = [c for c in np.flatnonzero(two) if c in ours and c in theirs]
+    h = problem.spacing[0]
+    worst = 0.0
+    for c in cells:
+        a, b = ours[c], theirs[c]
+        worst = max(worst, min(np.abs(a - b).max(), np.abs(a - b[::-1]).max()) / h)
+    check(len(cells) == int(two.sum()),
+          f"{name}: {int(two.sum()) - len(cells)} two-material cells without one interface "
+          "segment in each output")
+    check(worst <= 1e-6, f"{name}: VTK's interface is {worst:.3g} cells off vamir's PLIC")
+    print(f"{name}: {len(cells)} cells, VTK's interface within {worst:.3g} cells of vamir's PLIC")
+
+
 def half_space_problem(cells, inside):
     """Two materials split by a half-space of unit-spaced cells: `inside(i, j, k)` is the first
     material's exact fraction of cell (i, j, k)."""
@@ -289,6 +355,8 @@ def main():
             result, problem, pieces = run_file(args.vamir, path, scratch, args.timeout)
             if args.quick:
                 check_corpus_file(result, problem, pieces)
+                if problem.dim == 2:
+                    check_against_plic(result, problem, pieces, scratch)
             if args.picture and problem.dim == 2:
                 vtk_youngs_picture.draw(problem, pieces, args.picture)
                 args.picture = None
