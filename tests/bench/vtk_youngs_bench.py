@@ -76,6 +76,17 @@ def run_vtk(problem, fraction_range=vy.CUT_ALL, repeats=REPEATS):
                                 "warnings": warnings.count // repeats}
 
 
+def cold_update(path, timeout):
+    """The filter's first Update() in a fresh process (this script's --cold-update mode), wall
+    seconds. In 3D it is up to 100 times the best of 3: until VTK's ordered triangulator has run
+    over a large output in the process (as run_file's measuring of the default-range output
+    does), the filter spends its time in it (perf: 96% in libvtkCommonDataModel)."""
+    text = subprocess.run(["timeout", str(timeout), sys.executable, os.path.abspath(__file__),
+                           "-", "-", "--cold-update", path], check=True, capture_output=True,
+                          text=True).stdout
+    return float(text.split()[-1])
+
+
 def own_figures(problem, pieces):
     """E, e_max and the pieces counted here, against the fractions vamir scores against."""
     f = problem.repaired()
@@ -137,6 +148,7 @@ def run_file(vamir, path, workdir, timeout):
     result["explicit"] = vamir_reconstruct(vamir, path, workdir, "explicit",
                                            ["--strategy", "explicit", "--noise-floor", "1e-3"],
                                            timeout)
+    result["vtk_cold"] = cold_update(path, timeout)
     return result, problem, pieces
 
 
@@ -307,18 +319,19 @@ def percent(x):
 
 
 def table(results, loads):
-    rows = ["| file | cells | mixed | VTK Update s | VTK set-up s | VTK E % | VTK e_max % | "
+    rows = ["| file | cells | mixed | VTK Update s | VTK first Update s | VTK set-up s | "
+            "VTK E % | VTK e_max % | "
             "cells missing a material | VTK defaults: E %, e_max %, cells missing a material | "
             "plic s (wall) | plic E % | explicit s (wall) | explicit E % |",
             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | "
-            "---: |"]
+            "---: | ---: |"]
     for r in results:
         cells = " x ".join(str(n) for n in r["cells"] if n > 1)
         v, s, o = r["vtk"], r["vtk_score"], r["vtk_own"]
         ds, do = r["vtk_default_score"], r["vtk_default_own"]
         p, e = r["plic"], r["explicit"]
         rows.append(f"| `{r['file'][:-4]}` | {cells} | {s['mixed_cells']} | {v['update']:.3f} | "
-                    f"{v['setup']:.3f} | {percent(s['e_mixed'])} | {percent(s['e_max'])} | "
+                    f"{r['vtk_cold']:.3f} | {v['setup']:.3f} | {percent(s['e_mixed'])} | {percent(s['e_max'])} | "
                     f"{o['missing_cells']} | {percent(ds['e_mixed'])}, {percent(ds['e_max'])}, "
                     f"{do['missing_cells']} | {p['seconds']:.3f} ({p['wall']:.2f}) | "
                     f"{percent(p['e_mixed'])} | {e['seconds']:.2f} ({e['wall']:.2f}) | "
@@ -338,7 +351,12 @@ def main():
     parser.add_argument("--out", help="keep each file's figures here (DIR/<file>.json)")
     parser.add_argument("--timeout", type=int, default=900, help="seconds per vamir command")
     parser.add_argument("--picture", help="draw VTK's pieces of the first 2D file as this PNG")
+    parser.add_argument("--cold-update", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.cold_update:
+        _, times = run_vtk(vy.read_vti(args.cold_update), repeats=1)
+        print(times["update"])
+        return 0
     loads = ["before: " + uptime()]
     with tempfile.TemporaryDirectory() as scratch:
         out = args.out or scratch
@@ -350,7 +368,12 @@ def main():
             stored = os.path.join(out, os.path.basename(path) + ".json")
             if os.path.exists(stored) and not args.quick:
                 with open(stored) as f:
-                    results.append(json.load(f))
+                    result = json.load(f)
+                if "vtk_cold" not in result:  # figures kept by an earlier version
+                    result["vtk_cold"] = cold_update(path, args.timeout)
+                    with open(stored, "w") as f:
+                        json.dump(result, f, indent=1)
+                results.append(result)
                 continue
             result, problem, pieces = run_file(args.vamir, path, scratch, args.timeout)
             if args.quick:
