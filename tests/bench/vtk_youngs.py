@@ -253,7 +253,8 @@ def pieces_2d(grid, cell_count):
     cy = np.add.reduceat((p[a, 1] + p[b, 1]) * cross, offsets[:-1]) / 6
     out = Pieces(cell_count)
     np.add.at(out.volume, source, np.abs(area2) / 2)
-    np.add.at(out.moment, source, np.stack([cx, cy, np.zeros_like(cx)], axis=1) * np.sign(area2)[:, None])
+    moment = np.stack([cx, cy, np.zeros_like(cx)], axis=1) * np.sign(area2)[:, None]
+    np.add.at(out.moment, source, moment)
     np.add.at(out.count, source, 1)
     clockwise = np.repeat(area2 < 0, np.diff(offsets))
     segments = np.stack([np.where(clockwise, b, a), np.where(clockwise, a, b)], axis=1)

@@ -9,20 +9,22 @@ explicit quads / hexahedra, each material's fraction as vamir reads it and its Y
 runs the filter with the fraction range vtk_youngs.CUT_ALL, timing Update() (best of 3, wall
 seconds; the numpy set-up of grid and normals timed on its own), and once with VTK's default
 range, and scores each output with vamir's exact metric: each material's pieces written as one
-closed, outward-oriented region file and read by `vamir score FILE --region MATERIAL=REGION`. The same figures are also computed here from the pieces' own areas and
-tetrahedra (the "own" columns of the JSON), and the two must agree. It then times `vamir
-reconstruct FILE --strategy plic` and `--strategy explicit --noise-floor 1e-3` (the strategy's
-seconds from the --report JSON, and the wall time of the whole command) and prints a Markdown
-table. Each file's figures are kept in DIR/<file>.json (a temporary folder without --out); a
-file whose JSON exists is not run again. --picture draws VTK's pieces of the first 2D file.
+closed, outward-oriented region file and read by `vamir score FILE --region MATERIAL=REGION`.
+The same figures are also computed here from the pieces' own areas and tetrahedra (the "own"
+figures of the JSON), and the two must agree. It times the filter's first Update() in a fresh
+process too (--cold-update). It then times `vamir reconstruct FILE --strategy plic` and
+`--strategy explicit --noise-floor 1e-3` (the strategy's seconds from the --report JSON, and
+the wall time of the whole command) and prints a Markdown table. Each file's figures are kept
+in DIR/<file>.json (a temporary folder without --out); a file whose JSON exists is not run
+again. --picture draws VTK's pieces of the first 2D file.
 
 --quick runs one file and checks, exiting 1 on a failure (77 when vtk is missing):
 - the filter produced a piece of every material in every mixed cell of two materials;
 - sign: in every cell the filter cut for material 0 (fraction in (1e-6, 1 - 1e-6), nonzero
   gradient), the piece's centroid lies from the cell's centre towards increasing fraction;
 - volumes: each such piece holds the material's fraction to 1e-9 of the cell;
-- vamir's metric on the region files equals the figures computed here (E, e_max to 1e-12),
-  with 0 open edges;
+- vamir's metric on the region files equals the figures computed here (E, e_max to 1e-11 of
+  a cell; the shoelace sums round to 2.3e-12 on the corpus), with 0 open edges;
 - 2D: in every cell both cut for exactly two materials, VTK's interface segment is the one of
   vamir's PLIC (`vamir reconstruct --strategy plic`) to 1e-6 cells: the same normals, order and
   side;
@@ -189,7 +191,7 @@ def check_corpus_file(result, problem, pieces):
     worst = float(np.abs(volume - problem.fractions[0][cells]).max())
     check(worst <= 1e-9, f"{name}: a cut piece misses its fraction by {worst:.3g}")
     for key in ("e_mixed", "e_max"):
-        check(abs(own[key] - score[key]) <= 1e-12,
+        check(abs(own[key] - score[key]) <= 1e-11,
               f"{name}: {key} {own[key]:.17g} computed here, {score[key]:.17g} by vamir score")
     check(score["open_edges"] == 0, f"{name}: vamir score finds {score['open_edges']} open edges")
     print(f"{name}: {len(cells)} cut cells of {problem.names[0]} checked; largest volume "
@@ -306,7 +308,8 @@ def check_straight_interfaces():
         miss = max(np.abs(reach_first[cut] - at).max(), np.abs(reach_second[cut] - at).max())
         volume = np.abs(first.volume[cut] - f[cut]).max()
         check(miss <= 1e-9, f"straight interface {label}: the pieces cut {miss:.3g} off it")
-        check(volume <= 1e-9, f"straight interface {label}: a piece misses its area by {volume:.3g}")
+        check(volume <= 1e-9,
+              f"straight interface {label}: a piece misses its area by {volume:.3g}")
         check(len(cut) > 0 and (first.count[cut] > 0).all() and (second.count[cut] > 0).all(),
               f"straight interface {label}: a cut cell without a piece of each material")
         print(f"straight interface {label}: {len(cut)} cut cells, off by {miss:.3g}")
@@ -331,7 +334,8 @@ def table(results, loads):
         ds, do = r["vtk_default_score"], r["vtk_default_own"]
         p, e = r["plic"], r["explicit"]
         rows.append(f"| `{r['file'][:-4]}` | {cells} | {s['mixed_cells']} | {v['update']:.3f} | "
-                    f"{r['vtk_cold']:.3f} | {v['setup']:.3f} | {percent(s['e_mixed'])} | {percent(s['e_max'])} | "
+                    f"{r['vtk_cold']:.3f} | {v['setup']:.3f} | {percent(s['e_mixed'])} | "
+                    f"{percent(s['e_max'])} | "
                     f"{o['missing_cells']} | {percent(ds['e_mixed'])}, {percent(ds['e_max'])}, "
                     f"{do['missing_cells']} | {p['seconds']:.3f} ({p['wall']:.2f}) | "
                     f"{percent(p['e_mixed'])} | {e['seconds']:.2f} ({e['wall']:.2f}) | "
