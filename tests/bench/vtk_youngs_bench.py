@@ -80,9 +80,10 @@ def run_vtk(problem, fraction_range=vy.CUT_ALL, repeats=REPEATS):
 
 def cold_update(path, timeout):
     """The filter's first Update() in a fresh process (this script's --cold-update mode), wall
-    seconds. In 3D it is up to 100 times the best of 3: until VTK's ordered triangulator has run
-    over a large output in the process (as run_file's measuring of the default-range output
-    does), the filter spends its time in it (perf: 96% in libvtkCommonDataModel)."""
+    seconds. In 3D it is about 100 times the best of 3 of run_file, which comes after measuring
+    the default range's output (its pieces split into tetrahedra by vtkDataSetTriangleFilter);
+    until then the filter spends its time in vtkOrderedTriangulator (perf: 96% of it in
+    libvtkCommonDataModel), for a reason not found."""
     text = subprocess.run(["timeout", str(timeout), sys.executable, os.path.abspath(__file__),
                            "-", "-", "--cold-update", path], check=True, capture_output=True,
                           text=True).stdout
