@@ -12,6 +12,9 @@ void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
          "Fractions below this are solver haze: set aside before the Seed, so the material "
          "grows no speck region there (0 keeps every fraction)")
       ->capture_default_str();
+  cmd->add_flag("--bridge-islands", a.seed.bridge_islands,
+                "Join the islands of spray, films and filaments thinner than a cell to their "
+                "material by thin bridges: fewer pieces, larger volume errors");
   cmd->add_option("--alpha", a.alpha, "Weight of the smoothing force (strategy default if unset)");
   cmd->add_option("--beta", a.beta, "Weight of the volume force (strategy default if unset)");
   cmd->add_option("--tau", a.tau, "Subdivision threshold (strategy default if unset)");

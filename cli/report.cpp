@@ -47,7 +47,10 @@ nlohmann::json seed_statistics_json(int subdivisions, const SeedStatistics& s) {
           {"mixed_cells", s.mixed_cells},
           {"marching_cells", s.marching_cells},
           {"discrete_cells", s.discrete_cells},
-          {"potts_sweeps", s.potts_sweeps}};
+          {"potts_sweeps", s.potts_sweeps},
+          {"bridged_islands", s.bridged_islands},
+          {"bridge_subcells", s.bridge_subcells},
+          {"dropped_slivers", s.dropped_slivers}};
 }
 
 nlohmann::json cleaned_score_json(const Score& score) {

@@ -81,7 +81,8 @@ void print_text(const SeedArguments& args, const Seed& seed, const Reconstructio
             << 100 * share(s.marching_cells, s.mixed_cells) << "%)\n"
             << "    set by the discretized boundary method: " << s.discrete_cells << " ("
             << 100 * share(s.discrete_cells, s.mixed_cells) << "%), " << s.potts_sweeps
-            << " Potts sweeps\n"
+            << " Potts sweeps, " << s.bridged_islands << " islands bridged (" << s.bridge_subcells
+            << " subcells), " << s.dropped_slivers << " slivers dropped\n"
             << "  faces: " << mesh.faces.size() << ", vertices: " << mesh.points.size() << "\n";
   for (std::size_t m = 0; m < components.size(); ++m)
     std::cout << "  " << mesh.materials[m] << ": " << components[m].surface_components
@@ -139,6 +140,9 @@ void add_seed_command(CLI::App& app) {
   cmd->add_option("--noise-floor", args->options.noise_floor,
                   "Fractions below this are solver haze and get no subcells (0 keeps every one)")
       ->capture_default_str();
+  cmd->add_flag("--bridge-islands", args->options.bridge_islands,
+                "Join the islands of spray, films and filaments thinner than a cell to their "
+                "material by one-subcell bridges");
   cmd->add_option("-o,--output", args->output, "Output mesh (.vtk, .vtp, .ply or .obj)")
       ->required();
   cmd->add_option("--surfaces", args->surfaces,

@@ -10,6 +10,8 @@
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/api/reconstruct.h"
+#include "vamir/mesh/active_interface.h"
+#include "vamir/metric/score.h"
 #include "vamir/validate.h"
 
 using namespace vamir;
@@ -82,4 +84,43 @@ TEST(Corpus, TheNoiseFloorTakesTheSpecksOutOfTheDamBreak) {
   EXPECT_GT(cleaned.noise_floor.cleaned_cells, 0);
   EXPECT_GT(cleaned.noise_floor.set_aside[std::size_t(water)], 0.0);
   EXPECT_EQ(cleaned.score.open_edges, 0);
+}
+
+TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
+  // interFoam smears the free surface over two or three cells, leaving films of a few percent of
+  // a cell above it. Before the sliver limit and the evolution's hold on materials, their cells
+  // lost the water altogether (largest cell error 5.8%, E 0.069%).
+  const Problem p = read_problem((corpus / "dambreak-N96-t0.6.vti").string());
+  ReconstructOptions options;
+  options.seed.noise_floor = 1e-3;
+  const ReconstructResult r = reconstruct(p, options);
+  EXPECT_EQ(r.score.open_edges, 0);
+  EXPECT_LT(r.score.e_max, 0.015);
+  EXPECT_LT(r.score.e_mixed, 0.0003);
+  const RegionVolumes volumes = region_volumes(p.grid, r.reconstruction);
+  const double limit = mesh::ActiveInterfaceOptions{}.keep_material_above;
+  int held = 0;
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
+    for (const MaterialFraction& e : p.fractions.cell(c)) {
+      if (e.fraction <= limit || e.fraction == 1) continue;
+      ++held;
+      EXPECT_GT(volumes.of(c, e.material), 0.0) << "cell " << c << " lost " << p.materials[e.material];
+    }
+  EXPECT_GT(held, 100);
+}
+
+TEST(Corpus, BridgesJoinTheSprayOfTheDamBreak) {
+  const Problem p = read_problem((corpus / "dambreak-N96-t0.6.vti").string());
+  const MaterialId water = material_named(p, "water");
+  ReconstructOptions options;
+  options.seed.noise_floor = 1e-3;
+  const ReconstructResult apart = reconstruct(p, options);
+  options.seed.bridge_islands = true;
+  const ReconstructResult joined = reconstruct(p, options);
+  const int before = analysis::region_components(apart.reconstruction, water).solid_components;
+  const int after = analysis::region_components(joined.reconstruction, water).solid_components;
+  EXPECT_LT(after, before / 4) << before << " pieces without bridges";
+  EXPECT_GT(joined.seed_statistics.bridged_islands, 0);
+  EXPECT_EQ(joined.score.open_edges, 0);
+  EXPECT_LT(joined.score.partition_defect, 1e-12);
 }

@@ -237,6 +237,23 @@ TEST(Slivers, IsolatedCornerSliverIsDropped) {
   EXPECT_EQ(potts_energy(seed), 0);
 }
 
+TEST(Slivers, ASliverAboveTheDropLimitIsKept) {
+  // The corner sliver again, now 3% of the cell: dropped, that would be the cell's error, with no
+  // interface left in the cell for an evolution to give it back.
+  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
+  cells[6] = {{1, 1.0}};
+  cells[4] = {{0, 0.97}, {1, 0.03}};
+  Problem p;
+  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
+  p.materials = {"a", "b"};
+  p.fractions = Fractions::from_cells(cells);
+  Seed seed = all_discrete_seed(p, 5);
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed);
+  EXPECT_GT(0.03, DiscreteBoundaryOptions{}.sliver_drop_limit);
+  EXPECT_EQ(r.dropped_slivers, 0);
+  EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 24}, {1, 1}}));
+}
+
 TEST(Slivers, SliverTouchingItsMaterialIsKept) {
   // The same sliver beside a face neighbour of its material is placed against it and stays.
   std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});

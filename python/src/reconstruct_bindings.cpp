@@ -42,6 +42,9 @@ py::dict seed_statistics(int subdivisions, const SeedStatistics& s) {
   d["marching_cells"] = s.marching_cells;
   d["discrete_cells"] = s.discrete_cells;
   d["potts_sweeps"] = s.potts_sweeps;
+  d["bridged_islands"] = s.bridged_islands;
+  d["bridge_subcells"] = s.bridge_subcells;
+  d["dropped_slivers"] = s.dropped_slivers;
   return d;
 }
 

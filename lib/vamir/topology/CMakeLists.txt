@@ -2,6 +2,7 @@
 add_library(vamir_topology STATIC
   case_table.cpp
   discrete_boundary.cpp
+  island_bridges.cpp
   marching.cpp
   noise_floor.cpp
   seed.cpp

@@ -225,10 +225,11 @@ std::int64_t cell_energy(const Seed& seed, const SubcellGrid& sub, CellIndex c) 
 /// materials among its face neighbours, lower id on ties; the cell's dominant one if none), or
 /// -1 to keep it.
 MaterialId sliver_replacement(const Problem& problem, const Seed& seed, const SubcellGrid& sub,
-                              CellIndex c, int s) {
+                              CellIndex c, int s, double drop_limit) {
   const MaterialId* own = seed.subcell_labels.data() + seed.subcell_offset[c];
   const MaterialId m = own[s];
   const auto cell = problem.fractions.cell(c);
+  if (problem.fractions.of(c, m) > drop_limit) return -1;
   for (int t = 0; t < sub.count; ++t)
     if (t != s && own[t] == m) return -1;
   std::vector<MaterialId> around;
@@ -268,13 +269,14 @@ MaterialId sliver_replacement(const Problem& problem, const Seed& seed, const Su
 
 /// Drops the isolated slivers (sliver_replacement) of every discrete cell; decisions are taken
 /// on the labels before any change, so the result does not depend on the order.
-std::int64_t drop_isolated_slivers(const Problem& problem, Seed& seed) {
+std::int64_t drop_isolated_slivers(const Problem& problem, Seed& seed, double drop_limit) {
   const SubcellGrid sub(seed.grid.dimension, seed.subdivisions);
   const std::vector<CellIndex> cells = topology::detail::discrete_cells(seed);
   std::vector<std::vector<std::pair<int, MaterialId>>> changes(cells.size());
   tbb::parallel_for(std::size_t(0), cells.size(), [&](std::size_t i) {
     for (int s = 0; s < sub.count; ++s)
-      if (const MaterialId r = sliver_replacement(problem, seed, sub, cells[i], s); r >= 0)
+      if (const MaterialId r = sliver_replacement(problem, seed, sub, cells[i], s, drop_limit);
+          r >= 0)
         changes[i].push_back({s, r});
   });
   std::int64_t dropped = 0;
@@ -342,8 +344,10 @@ DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
                                             const DiscreteBoundaryOptions& options) {
   place_discrete_subcells(problem, seed);
   DiscreteBoundaryResult result = quench(seed, options);
-  result.dropped_slivers = drop_isolated_slivers(problem, seed);
-  if (result.dropped_slivers > 0) result.energy.push_back(potts_energy(seed));
+  if (options.bridge_islands) result.bridges = bridge_islands(problem, seed);
+  result.dropped_slivers = drop_isolated_slivers(problem, seed, options.sliver_drop_limit);
+  if (result.bridges.bridges > 0 || result.dropped_slivers > 0)
+    result.energy.push_back(potts_energy(seed));
   return result;
 }
 

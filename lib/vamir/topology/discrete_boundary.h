@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "vamir/topology/seed.h"
+#include "vamir/topology/island_bridges.h"
 
 namespace vamir::inline topology {
 
@@ -30,13 +31,25 @@ std::vector<MaterialCount> subcell_counts(std::span<const MaterialFraction> cell
 struct DiscreteBoundaryOptions {
   std::uint64_t random_seed = 1;  ///< keys the random choices of the quench
   int max_sweeps = 64;            ///< cap on sweeps; 0 keeps the initial placement
+  /// discretized_boundary: join islands to their material (island_bridges.h) before dropping
+  /// slivers. Fewer pieces, but thin bridges the evolution cannot hold at their volumes: off by
+  /// default (SeedOptions::bridge_islands).
+  bool bridge_islands = false;
+  /// discretized_boundary drops an isolated sliver only where its material's fraction is at
+  /// most this: dropped, the fraction becomes the cell's error, since no interface is left in
+  /// the cell for the evolution to move. 1% keeps the 2D slivers of solver output (a 2D
+  /// subcell is 4% of a cell at D = 5; dropping them left 4-6% errors on damBreak) and drops
+  /// most 3D ones (0.8% of a cell), whose islands would be spurious pieces.
+  double sliver_drop_limit = 0.012;
 };
 
 struct DiscreteBoundaryResult {
   int sweeps = 0;  ///< sweeps run (the last one found no improving swap unless the cap stopped it)
-  /// potts_energy before the first sweep, then after each; discretized_boundary adds one more
-  /// entry after dropping isolated slivers, when it drops any
+  /// potts_energy before the first sweep, then after each (never increasing);
+  /// discretized_boundary adds one more entry after its bridges and dropped slivers, when there
+  /// are any (bridges can raise it)
   std::vector<std::int64_t> energy;
+  IslandBridges bridges;             ///< discretized_boundary: islands joined (island_bridges.h)
   std::int64_t dropped_slivers = 0;  ///< discretized_boundary: subcells relabeled as slivers
 };
 
@@ -51,7 +64,8 @@ struct DiscreteBoundaryResult {
 /// \pre every cell that is not discrete is final (pure, or marching with its subcells set).
 DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options = {});
 
-/// The discretized boundary method: place_discrete_subcells (subcell_placement.h), quench, then
+/// The discretized boundary method: place_discrete_subcells (subcell_placement.h), quench, join
+/// the islands it left to their material when options.bridge_islands (island_bridges.h), then
 /// drop isolated slivers. A sliver is a material's only subcell in a discrete cell (its fraction
 /// rounds to one subcell, or it has one by the at-least-one rule of subcell_counts); when, after
 /// the quench, it touches no subcell of its material although a cell around holds that
@@ -59,7 +73,8 @@ DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options
 /// to the rest, and keeping it would leave a spurious island. It takes the most common of the
 /// cell's other materials among its face neighbours (lower id on ties). Such a cell's counts then
 /// differ from subcell_counts by one subcell; the energy does not rise (a sliver has no like
-/// neighbour). A material found in no cell around is kept: it is a feature of its own.
+/// neighbour). A material found in no cell around is kept: it is a feature of its own; so is a
+/// sliver whose fraction is above options.sliver_drop_limit.
 DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
                                             const DiscreteBoundaryOptions& options = {});
 

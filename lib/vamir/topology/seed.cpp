@@ -104,12 +104,16 @@ Seed seed_of_clean(const Problem& problem, const SeedOptions& options) {
   allocate_subcells(mixed, result);
   rule_based_marching(problem, mixed, result);
   const DiscreteBoundaryResult discrete = discretized_boundary(
-      problem, result, {.random_seed = options.random_seed, .max_sweeps = options.max_sweeps});
+      problem, result, {.random_seed = options.random_seed,
+                        .max_sweeps = options.max_sweeps,
+                        .bridge_islands = options.bridge_islands});
   SeedStatistics& st = result.statistics;
   st.mixed_cells = CellIndex(mixed.size());
   st.discrete_cells = st.mixed_cells - st.marching_cells;
   st.potts_sweeps = discrete.sweeps;
   st.potts_energy = discrete.energy;
+  st.bridged_islands = discrete.bridges.bridges;
+  st.bridge_subcells = discrete.bridges.subcells;
   st.dropped_slivers = discrete.dropped_slivers;
   return result;
 }

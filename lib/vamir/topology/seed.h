@@ -28,6 +28,11 @@ struct SeedOptions {
   /// are measured with a floor (at 1e-3 letter-a and heightfield get slightly worse); give
   /// --noise-floor 1e-3 for solver output.
   double noise_floor = 0;
+  /// Join the islands the discretized boundary method leaves (spray, films and filaments
+  /// thinner than a cell) to their material by one-subcell bridges (island_bridges.h): far
+  /// fewer pieces (damBreak 96^2 at t = 0.6 s, floor 1e-3: water 173 -> 10), but the evolution
+  /// cannot hold a bridge's cells at their volumes (E 0.012% -> 0.068%). Off by default.
+  bool bridge_islands = false;
 };
 
 struct SeedStatistics {
@@ -40,9 +45,14 @@ struct SeedStatistics {
   CellIndex unlabeled_vertex_cells = 0;
   CellIndex residual_material_cells = 0;
   CellIndex ambiguous_cells = 0;
-  /// The quenched Potts energy (discrete_boundary.h: potts_energy) after the initial placement,
-  /// after each sweep, and after dropping isolated slivers if any were; never increasing.
+  /// The quenched Potts energy (discrete_boundary.h: potts_energy) after the initial placement
+  /// and after each sweep (never increasing), then after the bridges and dropped slivers if
+  /// there were any.
   std::vector<std::int64_t> potts_energy;
+  /// Islands of the discretized boundary method joined to their material, and the subcells
+  /// their bridges relabelled (island_bridges.h).
+  std::int64_t bridged_islands = 0;
+  std::int64_t bridge_subcells = 0;
   /// Isolated one-subcell slivers relabeled (discrete_boundary.h: discretized_boundary).
   std::int64_t dropped_slivers = 0;
 };

@@ -127,6 +127,13 @@ struct ActiveInterfaceOptions {
   /// volume^(1/3): 3 smoothing sweeps left 2338 faces turned more than 120 degrees from up and a
   /// mean normal angle of 0.0146, 15 sweeps left 8 faces and 0.0033).
   int smoothing_sweeps = 3;
+  /// A move may not take from a cell the last of a material whose fraction there is above this
+  /// (apply_keeping_materials): the volume force acts only where an interface lies, so a cell
+  /// the interface has left keeps its error for good. Solver output's films and slivers of 1-5%
+  /// of a cell were lost that way in the smoothing sweeps (damBreak 96^2 at t = 0.8 s: largest
+  /// cell error 4.8% -> 1.8%). Smaller fractions may go: on voronoi, holding every corner clip
+  /// blocked the junctions (largest cell error 4.8% -> 5.1%).
+  double keep_material_above = 0.012;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
 };

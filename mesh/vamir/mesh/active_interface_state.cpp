@@ -1,4 +1,5 @@
 #include "vamir/mesh/detail/active_interface_state.h"
+#include "vamir/limits.h"
 
 #include <cassert>
 #include <cmath>
@@ -135,14 +136,23 @@ double ActiveInterfaceState::error() const {
 }
 
 // Moves v to q and updates the volumes of the cells its faces sweep (section 5, Fig. 5c).
-void ActiveInterfaceState::apply(std::uint32_t v, const Vec3& q, const CellCoord& block) {
+void ActiveInterfaceState::apply(std::uint32_t v, const Vec3& q, const CellCoord& block,
+                                 std::vector<VolumeTouch>* touched) {
   const Vec3 p = mesh.points[v];
+  const auto record = [&](CellIndex c, MaterialId m) {
+    if (!touched) return;
+    for (const VolumeTouch& t : *touched)
+      if (t.cell == c && t.material == m) return;
+    touched->push_back({c, m, volume_of(volumes[c], m)});
+  };
   if (topology.role[v] != VertexRole::boundary_patch) {
     for (const std::uint32_t f : topology.vertex_faces[v]) {
       const Face& face = mesh.faces[f];
       const Opposite o = opposite(face, v, grid.dimension);
       const auto visit = [&](CellIndex c, double volume) {
         assert(within_block_neighbourhood(c, block));
+        if (face.back >= 0) record(c, face.back);
+        if (face.front >= 0) record(c, face.front);
         if (face.back >= 0) add_volume(volumes[c], face.back, volume);
         if (face.front >= 0) add_volume(volumes[c], face.front, -volume);
       };
@@ -156,6 +166,24 @@ void ActiveInterfaceState::apply(std::uint32_t v, const Vec3& q, const CellCoord
     }
   }
   mesh.points[v] = q;
+}
+
+bool ActiveInterfaceState::apply_keeping_materials(std::uint32_t v, const Vec3& q,
+                                                   const CellCoord& block, Scratch& scratch) {
+  // A volume this small (relative to the cell) counts as none: the sweeps' rounding.
+  constexpr double none = 1e-12;
+  const Vec3 p = mesh.points[v];
+  scratch.touched.clear();
+  apply(v, q, block, &scratch.touched);
+  for (const VolumeTouch& t : scratch.touched) {
+    const double least = none * grid.cell_volume(t.cell);
+    if (t.before > least && volume_of(volumes[t.cell], t.material) <= least &&
+        problem.fractions.of(t.cell, t.material) > options.keep_material_above) {
+      apply(v, p, block);
+      return false;
+    }
+  }
+  return true;
 }
 
 bool ActiveInterfaceState::within_block_neighbourhood(CellIndex c, const CellCoord& block) const {

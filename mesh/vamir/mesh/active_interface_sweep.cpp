@@ -85,10 +85,7 @@ bool ActiveInterfaceState::update_vertex(std::uint32_t v, RandomStream& random, 
     Vec3 q = p + force;
     for (int a = 0; a < 3; ++a)
       if (topology.held_axes[v] & (1u << a)) q[a] = p[a];
-    if (acceptable(v, q, scratch)) {
-      apply(v, q, block);
-      return true;
-    }
+    if (acceptable(v, q, scratch) && apply_keeping_materials(v, q, block, scratch)) return true;
   }
   return false;
 }

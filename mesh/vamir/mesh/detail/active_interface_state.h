@@ -53,7 +53,15 @@ struct SweptFace {
 };
 
 // Per-thread buffers of the move checks and the sweep.
+// A (cell, material) volume a move changed, with its volume before the move.
+struct VolumeTouch {
+  CellIndex cell;
+  MaterialId material;
+  double before;
+};
+
 struct Scratch {
+  std::vector<VolumeTouch> touched;
   std::vector<std::uint32_t> candidates;
   std::vector<MaterialId> materials;
   std::vector<SweptFace> swept;
@@ -131,7 +139,17 @@ struct ActiveInterfaceState {
   /// Moves v to q and updates the volumes of the cells its faces sweep (section 5, Fig. 5c).
   /// `block` is the block being updated (checked in debug builds: the sweep stays within it
   /// grown by one cell).
-  void apply(std::uint32_t v, const Vec3& q, const CellCoord& block);
+  /// `touched`, when given, receives each (cell, material) the move changes, once, with its
+  /// volume before.
+  void apply(std::uint32_t v, const Vec3& q, const CellCoord& block,
+             std::vector<VolumeTouch>* touched = nullptr);
+  /// apply, unless the move would take from a cell the last of a material its fraction (above
+  /// the mixed threshold) gives it: then nothing moves and it returns false. A cell left with
+  /// no interface of a material it holds is lost to the volume force for good (it acts only
+  /// where an interface lies), which is how thin films and slivers of solver output lost their
+  /// few percent of a cell.
+  bool apply_keeping_materials(std::uint32_t v, const Vec3& q, const CellCoord& block,
+                               Scratch& scratch);
   bool within_block_neighbourhood(CellIndex c, const CellCoord& block) const;
 
   // --- Move checks (active_interface_move_checks.cpp) ------------------------------------------
