@@ -32,14 +32,21 @@ struct RenderArguments {
   bool no_grid = false;
   int pixels_per_cell = 24;
   int slice = -1;
+  double error_scale_percent = 0;  ///< 0: the largest cell error
 };
 
 bool error_colour(const RenderArguments& args) { return args.color == "error"; }
 
-// The error colour map's range, so the picture can be read: red is the largest value drawn.
-void print_error_scale(const std::vector<double>& values) {
+// The error colour map's range, so the picture can be read: red is the largest value drawn, or
+// the scale given (pictures compared side by side need one scale).
+double print_error_scale(const RenderArguments& args, const std::vector<double>& values) {
+  if (args.error_scale_percent > 0) {
+    std::cout << "colour scale: blue 0 to red " << args.error_scale_percent << "% (--error-scale)\n";
+    return args.error_scale_percent / 100;
+  }
   const double largest = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
   std::cout << "colour scale: blue 0 to red " << 100 * largest << "% (the largest cell error)\n";
+  return 0;
 }
 
 Image render_mesh_2d(const RenderArguments& args, const Reconstruction& r) {
@@ -55,7 +62,7 @@ Image render_mesh_2d(const RenderArguments& args, const Reconstruction& r) {
   if (!error_colour(args)) return render_2d(problem, r, o);
   const Score s = score(problem, r);
   o.coloring = PictureColoring::cell_error;
-  print_error_scale(s.cell_error);
+  o.error_max = print_error_scale(args, s.cell_error);
   return render_2d(problem, r, o, &s.cell_error);
 }
 
@@ -70,12 +77,12 @@ Image render_mesh_3d(const RenderArguments& args, const ReconstructionFile& file
     const Problem problem = read_problem(args.fractions, args.input_options);
     const std::vector<double> values =
         face_cell_values(problem.grid, r, score(problem, r).cell_error);
-    print_error_scale(values);
+    o.error_max = print_error_scale(args, values);
     return render_3d(r, o, &values);
   }
   for (const DataArray& a : file.face_arrays)
     if (a.name == "cell_error") {
-      print_error_scale(a.values);
+      o.error_max = print_error_scale(args, a.values);
       return render_3d(r, o, &a.values);
     }
   throw UsageError(args.input + " has no cell_error face array; give --fractions to score it");
@@ -134,6 +141,9 @@ void add_render_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--no-grid", args->no_grid, "2D: leave out the cell grid lines");
+  cmd->add_option("--error-scale", args->error_scale_percent,
+                  "--color error: the error at the red end, percent (default: the largest)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--slice", args->slice,
                   "3D fraction files: the z layer of cells drawn (-1: middle)")
       ->capture_default_str();

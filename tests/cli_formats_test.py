@@ -200,6 +200,16 @@ class Pictures(Temp):
                 width, height = png_size(self.path(name))
                 self.assertEqual(width, height)
         self.assertEqual(png_size(self.path("j.png")), (240, 240))
+        # One scale for pictures compared side by side: a scale far above the largest error
+        # draws every cell nearer blue, so the picture changes, and the scale is printed.
+        r = run("render", mesh, "--fractions", junction, "--color", "error", "--error-scale", 50,
+                "-o", self.path("j_scaled.png"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("red 50% (--error-scale)", r.stdout)
+        with open(self.path("j_scaled.png"), "rb") as a, open(self.path("j_error.png"), "rb") as b:
+            self.assertNotEqual(a.read(), b.read())
+        self.assertEqual(run("render", mesh, "--fractions", junction, "--color", "error",
+                             "--error-scale", 0, "-o", self.path("x.png")).returncode, 2)
         self.assertEqual(run("render", mesh, "--color", "error", "-o", self.path("x.png")).returncode, 2)
         self.assertEqual(run("render", mesh, "-o", self.path("x.jpg")).returncode, 2)
 
