@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libpng-dev zlib1g-dev libfreetype-dev fonts-dejavu-core
   python3 python3-vtk9 python3-numpy
-  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-meshio
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-meshio python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

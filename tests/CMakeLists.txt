@@ -95,6 +95,12 @@ if(TARGET vamir_python)
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_test PROPERTIES LABELS e2e TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>;VAMIR_CLI=$<TARGET_FILE:vamir>")
+  # Every script of examples/python run as a user runs it, and its outputs checked.
+  add_test(NAME python_examples_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_examples_test.py
+      ${PROJECT_SOURCE_DIR}/examples/python)
+  set_tests_properties(python_examples_test PROPERTIES LABELS e2e TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>")
 endif()
 
 # Solver output: the tolerance of validation, the noise floor, and the corpus of solver runs.

@@ -38,9 +38,12 @@ except ImportError:
         print(f"  cell (i={i}, j={j}): error {100 * plane[j, i]:.4f} %")
 else:
     x, y = problem.nodes[0], problem.nodes[1]
-    floor = max(plane[plane > 0].min(initial=1e-16), 1e-12)
-    plt.pcolormesh(x, y, np.maximum(plane, floor), norm=LogNorm(), cmap="magma")
-    plt.colorbar(label="max |reconstructed - given fraction|")
+    # Cells whose error is round-off (pure cells away from the interface, at 1e-16) are left
+    # blank: clamped to the bottom of a log scale they would paint most of the slice its colour.
+    round_off = 1e-12
+    shown = np.ma.masked_less(plane, round_off)
+    plt.pcolormesh(x, y, shown, norm=LogNorm(vmin=round_off), cmap="magma")
+    plt.colorbar(label="max |reconstructed - given fraction| (blank: below 1e-12)")
     plt.gca().set_aspect("equal")
     plt.title(f"{case} {res}: per-cell error, middle slice (E = {100 * s['e_mixed']:.3g} %)")
     plt.savefig(f"{case}_error.png", dpi=120)
