@@ -11,10 +11,10 @@
 
 #include "vamir/cases/cases.h"
 #include "vamir/mesh/interface_mesh.h"
-#include "vamir/topology/seed_mesh.h"
 #include "vamir/mesh/subdivision.h"
 #include "vamir/metric/score.h"
 #include "vamir/topology/seed.h"
+#include "vamir/topology/seed_mesh.h"
 #include "volume_checks.h"
 
 namespace vamir::mesh {
@@ -193,6 +193,46 @@ TEST(ActiveInterface, FacesKeepTheirOrientation3D) {
     const Vec3 outward = (1.0 / 3) * (a + b + d) - Vec3{0.5, 0.48, 0.52};
     EXPECT_EQ(dot(cross(b - a, d - a), outward) > 0, f.front == 0);
   }
+}
+
+// set_tau changes only the threshold of the passes to come: a change undone between passes
+// leaves the sweeps (keyed by the sweep count) exactly as they were, and a finer tau kept makes
+// the next pass split faces.
+TEST(ActiveInterface, SetTauKeepsTheSweepsAndAppliesAtTheNextPass) {
+  const Case c = sampled_case(3, 5, 2, ball);
+  ActiveInterface unchanged(c.problem, seed_mesh(c.seed));
+  ActiveInterface undone(c.problem, seed_mesh(c.seed));
+  ActiveInterface finer(c.problem, seed_mesh(c.seed));
+  for (int i = 0; i < 3; ++i) {
+    unchanged.sweep(0.5, 0.75);
+    undone.sweep(0.5, 0.75);
+    finer.sweep(0.5, 0.75);
+  }
+  const double tau = unchanged.tau();
+  // tau / 100 = 0.005 cell widths squared: below the seed's subcell triangles (1 / (2 D^2) = 0.02).
+  undone.set_tau(tau / 100);
+  undone.set_tau(tau);
+  finer.set_tau(tau / 100);
+  EXPECT_EQ(finer.tau(), tau / 100);
+  EXPECT_EQ(finer.mesh().faces.size(), unchanged.mesh().faces.size());
+  for (int i = 0; i < 2; ++i) {
+    unchanged.sweep(0.5, 0.75);
+    undone.sweep(0.5, 0.75);
+    finer.sweep(0.5, 0.75);
+  }
+  EXPECT_EQ(undone.sweeps(), 5);
+  EXPECT_EQ(finer.sweeps(), 5);
+  ASSERT_EQ(undone.mesh().points.size(), unchanged.mesh().points.size());
+  for (std::size_t v = 0; v < unchanged.mesh().points.size(); ++v) {
+    EXPECT_EQ(undone.mesh().points[v], unchanged.mesh().points[v]) << "vertex " << v;
+    EXPECT_EQ(finer.mesh().points[v], unchanged.mesh().points[v]) << "vertex " << v;
+  }
+  const int splits = unchanged.subdivide();
+  EXPECT_EQ(undone.subdivide(), splits);
+  EXPECT_GT(finer.subdivide(), splits + 10);
+  EXPECT_LT(largest_volume_difference(c.problem, finer), 1e-9);
+  EXPECT_THROW(finer.set_tau(0), UsageError);
+  EXPECT_THROW(finer.set_tau(std::nan("")), UsageError);
 }
 
 // The faces of `r` with a material on both sides (the domain boundary left out).

@@ -87,6 +87,7 @@ py::dict schedule_dict(const ScheduleSettings& s) {
   d["tolerance"] = s.tolerance;
   d["max_steps"] = s.max_steps;
   d["smoothing_steps"] = s.smoothing_steps;
+  d["subdivision_interval"] = s.subdivision_interval;
   return d;
 }
 
@@ -179,17 +180,16 @@ follows it gets vamir.reconstruct's mesh bit for bit:
           "Weight of the volume force, used by the next steps (>= 0).")
       .def_property(
           "tau", [](EvolutionObject& o) { return o.idle().tau(); },
-          [](EvolutionObject& o, double t) {
-            Evolution& e = o.idle();
-            py::gil_scoped_release release;
-            e.set_tau(t);
-          },
-          "Explicit: the subdivision threshold (setting it restarts the interface "
-          "from the current mesh, volumes recomputed exactly); level set: None.")
+          [](EvolutionObject& o, double t) { o.idle().set_tau(t); },
+          "Explicit: the subdivision threshold of the passes to come (the mesh meets it from "
+          "the next pass, every schedule['subdivision_interval'] steps); the mesh, its volumes "
+          "and the step count, which keys every sweep's random choices, are kept, so a change "
+          "undone before that pass changes nothing. Level set: None.")
       .def_property_readonly(
           "schedule", [](EvolutionObject& o) { return schedule_dict(o.idle().schedule()); },
           "The built-in schedule: annealing (AnnealingSchedule's keywords), "
-          "the initial alpha and beta, tolerance, max_steps, smoothing_steps.");
+          "the initial alpha and beta, tolerance, max_steps, smoothing_steps, and "
+          "subdivision_interval (explicit: steps between subdivision passes; level set: 0).");
 }
 
 }  // namespace vamir::python

@@ -74,10 +74,6 @@ def test_parameters_between_steps(spheres):
     assert ev.schedule["alpha"] == 0.2
     e0 = ev.error()
     ev.step(4)
-    faces = len(ev.mesh().faces)
-    ev.tau = 0.05  # finer triangles: the restart subdivides
-    assert ev.tau == 0.05
-    assert len(ev.mesh().faces) > faces
     ev.step(2)
     assert ev.steps == 6 and ev.error() < e0
     with pytest.raises(ValueError, match="alpha"):
@@ -86,3 +82,45 @@ def test_parameters_between_steps(spheres):
         vamir.Evolution(spheres, vamir.seed(spheres), strategy="plic")
     with pytest.raises(TypeError):
         vamir.Evolution(spheres, vamir.seed(spheres), D=4)
+
+
+def steps_with_tau(problem, changes, steps):
+    """An explicit evolution of `steps` steps with the default schedule's first weights; before
+    step k (0-based) tau is set to each value of changes.get(k, []) in turn. Returns the meshes
+    after every step."""
+    ev = vamir.Evolution(problem, vamir.seed(problem))
+    meshes = []
+    for k in range(steps):
+        for tau in changes.get(k, []):
+            ev.tau = tau
+        ev.beta = 0.0 if ev.steps < ev.schedule["smoothing_steps"] else ev.schedule["beta"]
+        ev.step()
+        meshes.append(ev.mesh())
+    return ev, meshes
+
+
+def test_tau_change_keeps_the_evolution(spheres):
+    interval = vamir.Evolution(spheres, vamir.seed(spheres)).schedule["subdivision_interval"]
+    assert interval == 10
+    steps = 2 * interval + 2
+    default = vamir.Evolution(spheres, vamir.seed(spheres)).tau
+    _, unchanged = steps_with_tau(spheres, {}, steps)
+    # Set to its own value, or changed and changed back before the next subdivision pass: the
+    # same evolution bit for bit (the sweep count keying the random choices goes on).
+    _, same = steps_with_tau(spheres, {2: [default], 4: [0.05], 7: [default]}, steps)
+    assert all(same_mesh(a, b) for a, b in zip(same, unchanged))
+    # A finer tau kept from step 4: steps up to the next pass (the one before step `interval`
+    # runs) are those of the unchanged evolution, so its random choices have not restarted; from
+    # that pass on the mesh is finer.
+    ev, finer = steps_with_tau(spheres, {4: [0.05]}, steps)
+    assert ev.tau == 0.05 and ev.steps == steps
+    assert all(same_mesh(finer[k], unchanged[k]) for k in range(interval))
+    assert len(finer[interval].faces) > len(unchanged[interval].faces)
+    s = vamir.score(spheres, ev.mesh())
+    assert s["open_edges"] == 0
+    assert abs(ev.error() - s["e_mixed"]) < 1e-9  # the incremental volumes carried over
+    with pytest.raises(ValueError, match="tau"):
+        ev.tau = 0.0
+    with pytest.raises(ValueError, match="tau"):
+        ev.tau = float("nan")
+    assert ev.tau == 0.05

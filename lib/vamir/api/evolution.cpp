@@ -52,11 +52,10 @@ class ExplicitStepper : public Stepper {
   }
   RegionVolumes volumes() const override { return interface_->volumes(); }
   int steps() const override { return steps_; }
-  std::optional<double> tau() const override { return options_.tau; }
+  std::optional<double> tau() const override { return interface_->tau(); }
   void set_tau(double tau) override {
     if (!(tau > 0) || !std::isfinite(tau)) throw UsageError("tau must be finite and > 0.");
-    options_.tau = tau;
-    interface_ = std::make_unique<mesh::ActiveInterface>(*problem_, interface_->mesh(), options_);
+    interface_->set_tau(tau);
   }
 
  private:
@@ -130,7 +129,8 @@ Started start_explicit(std::shared_ptr<const Problem> problem, const Seed& seed,
                 .beta = o.beta,
                 .tolerance = problem->grid.dimension == 3 ? o.tolerance : o.tolerance_2d,
                 .max_steps = o.max_sweeps,
-                .smoothing_steps = stepper->smoothing_sweeps()};
+                .smoothing_steps = stepper->smoothing_sweeps(),
+                .subdivision_interval = o.subdivision_interval};
   s.stepper = std::move(stepper);
   return s;
 }
@@ -148,7 +148,8 @@ Started start_levelset(std::shared_ptr<const Problem> problem, Seed seed,
                 .beta = o.beta,
                 .tolerance = o.tolerance,
                 .max_steps = o.max_steps,
-                .smoothing_steps = 0};
+                .smoothing_steps = 0,
+                .subdivision_interval = 0};
   s.stepper = std::make_unique<LevelSetStepper>(std::move(problem), std::move(seed), o);
   return s;
 }

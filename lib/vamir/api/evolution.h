@@ -49,6 +49,9 @@ struct ScheduleSettings {
   double tolerance = 0;     ///< stop when the error is at most this (fraction units)
   int max_steps = 0;        ///< cap on steps
   int smoothing_steps = 0;  ///< the first steps run with beta = 0 (explicit only; else 0)
+  /// Explicit: a subdivision pass (and, in 3D, coarsening) follows every this many steps, at the
+  /// start of the next one; the level set has none (0).
+  int subdivision_interval = 0;
 };
 
 class Evolution {
@@ -83,10 +86,11 @@ class Evolution {
   /// \throw UsageError when the weight is not finite or negative.
   void set_alpha(double alpha);
   void set_beta(double beta);
-  /// Restarts the active interface from the current mesh with threshold `tau`: the mesh is
-  /// subdivided to meet it and the volumes are recomputed exactly (metric/score.h), so the
-  /// volume bookkeeping carries over; the step count goes on.
-  /// \throw UsageError for the level set (it has no tau) or when tau is not > 0.
+  /// The subdivision threshold of the passes to come: the mesh meets it from the next pass
+  /// (schedule().subdivision_interval). The mesh, its volumes and the step count, which keys the
+  /// random choices of every sweep (mesh/active_interface.h), are kept, so steps before that
+  /// pass are those of an unchanged evolution and a change undone before it changes nothing.
+  /// \throw UsageError for the level set (it has no tau) or when tau is not finite and > 0.
   void set_tau(double tau);
 
   const ScheduleSettings& schedule() const;

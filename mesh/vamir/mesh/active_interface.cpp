@@ -61,6 +61,14 @@ SweepStatistics ActiveInterface::sweep(double alpha, double beta) {
   return state_->sweep(alpha, beta);
 }
 int ActiveInterface::subdivide() { return state_->subdivide_mesh(); }
+
+void ActiveInterface::set_tau(double tau) {
+  if (!std::isfinite(tau) || !(tau > 0))
+    throw UsageError("Active interface: tau must be a finite number > 0.");
+  state_->set_tau(tau);
+}
+
+double ActiveInterface::tau() const { return state_->options.tau; }
 int ActiveInterface::coarsen() { return state_->coarsen(); }
 double ActiveInterface::error() const { return state_->error(); }
 const Reconstruction& ActiveInterface::mesh() const { return state_->mesh; }

@@ -66,9 +66,9 @@
 #include <memory>
 #include <vector>
 
+#include "vamir/metric/score.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
-#include "vamir/metric/score.h"
 #include "vamir/strategy/strategy.h"
 
 namespace vamir::mesh {
@@ -154,6 +154,12 @@ class ActiveInterface {
   SweepStatistics sweep(double alpha, double beta);
   /// A subdivision pass (tau and the invariant); returns the number of edges split.
   int subdivide();
+  /// The subdivision threshold of the next subdivide() passes (ActiveInterfaceOptions::tau). The
+  /// mesh, its incremental volumes and the sweep count, which keys the random streams, are kept:
+  /// with no pass in between, a change undone leaves the evolution as it was.
+  /// \throw UsageError unless tau is finite and > 0.
+  void set_tau(double tau);
+  double tau() const;
   /// A coarsening pass (edge collapses, see ActiveInterfaceOptions::coarsening); returns the
   /// number of collapses. Volumes stay exact: a collapse is a move swept like any other.
   int coarsen();

@@ -50,7 +50,7 @@ ActiveInterfaceState::ActiveInterfaceState(const Problem& p, Reconstruction seed
   smallest_width = std::min(h_min.x, h_min.y);
   if (grid.dimension == 3) smallest_width = std::min(smallest_width, h_min.z);
   max_step = step_limit * smallest_width;
-  max_face_size = options.tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
+  set_tau(options.tau);
   min_face_size =
       options.min_face_size * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
   snap_to_domain(
@@ -61,6 +61,11 @@ ActiveInterfaceState::ActiveInterfaceState(const Problem& p, Reconstruction seed
   initialize_volumes();
   for (CellIndex c = 0; c < grid.cell_count(); ++c)
     if (is_mixed(problem.fractions.cell(c))) mixed_cells.push_back(c);
+}
+
+void ActiveInterfaceState::set_tau(double tau) {
+  options.tau = tau;
+  max_face_size = tau * (grid.dimension == 3 ? cell_width * cell_width : cell_width);
 }
 
 int ActiveInterfaceState::subdivide_mesh() {

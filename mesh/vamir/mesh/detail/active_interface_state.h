@@ -109,6 +109,8 @@ struct ActiveInterfaceState {
 
   /// A subdivision pass (tau and the edge-extent invariant); returns the edges split.
   int subdivide_mesh();
+  /// Sets options.tau and max_face_size, its world-unit form; nothing else changes.
+  void set_tau(double tau);
   /// Rebuilds the connectivity and the movable vertices if the mesh changed since.
   void update_topology();
   /// The vertices a sweep updates: those within idle_rings rings of a vertex on an interface face
