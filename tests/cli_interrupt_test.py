@@ -29,20 +29,22 @@ class Interrupt(unittest.TestCase):
     def tearDownClass(cls):
         cls.tmp.cleanup()
 
-    def interrupt_after(self, seconds, signum):
+    def interrupt_after(self, seconds, signum, strategy="explicit"):
         out_dir = tempfile.mkdtemp(dir=self.tmp.name)
         mesh = os.path.join(out_dir, "out.vtp")
         with open(mesh, "w") as f:
             f.write("an earlier result\n")
         report = os.path.join(out_dir, "report.json")
-        run = subprocess.Popen([VAMIR, "reconstruct", self.case, "-o", mesh, "--report", report],
+        run = subprocess.Popen([VAMIR, "reconstruct", self.case, "-o", mesh, "--report", report,
+                                "--strategy", strategy],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         time.sleep(seconds)
         sent = time.monotonic()
         run.send_signal(signum)
         _, err = run.communicate(timeout=60)
         took = time.monotonic() - sent
-        print(f"signal {signum} after {seconds} s: exit {run.returncode} {took:.2f} s later")
+        print(f"{strategy}: signal {signum} after {seconds} s: exit {run.returncode} "
+              f"{took:.2f} s later")
         self.assertEqual(run.returncode, 130, err)
         self.assertLess(took, STOP_WITHIN_SECONDS)
         self.assertEqual(len(err.strip().splitlines()), 1, err)
@@ -59,6 +61,14 @@ class Interrupt(unittest.TestCase):
 
     def test_sigterm_during_the_sweeps(self):
         self.interrupt_after(2.0, signal.SIGTERM)
+
+    def test_ctrl_c_while_the_level_sets_are_built(self):
+        self.interrupt_after(1.5, signal.SIGINT, "levelset")
+
+    def test_ctrl_c_during_the_level_set_steps(self):
+        # The level sets of spheres 40^3 take about 3 s to build and each step about 2 s: the
+        # flag is read inside the steps.
+        self.interrupt_after(6.0, signal.SIGINT, "levelset")
 
 
 if __name__ == "__main__":

@@ -280,6 +280,42 @@ TEST(LevelSetEvolution, ErrorDecreasesOnADiscAndABall) {
   }
 }
 
+bool same_mesh(const Reconstruction& a, const Reconstruction& b) {
+  if (a.points != b.points || a.faces.size() != b.faces.size()) return false;
+  for (std::size_t f = 0; f < a.faces.size(); ++f)
+    if (a.faces[f].vertex != b.faces[f].vertex || a.faces[f].front != b.faces[f].front ||
+        a.faces[f].back != b.faces[f].back)
+      return false;
+  return true;
+}
+
+// A step cancelled part-way leaves the evolution as it was: the next steps are those of an
+// evolution never cancelled, bit for bit. A set flag also stops the construction.
+TEST(LevelSetEvolution, CancelledStepLeavesTheEvolutionAsItWas) {
+  const Grid grid = unit_grid(3, 6);
+  const Seed seed = model_seed(grid, 4, sectors_and_ball);
+  const Problem problem = model_problem(grid, 4, sectors_and_ball, 6);
+  CancelFlag cancel{true};
+  const RunControl cancelled(Observer{}, &cancel);
+  EXPECT_THROW(LevelSetEvolution(problem, seed, {}, cancelled), Cancelled);
+  LevelSetEvolution reference(problem, seed), interrupted(problem, seed);
+  reference.step(0.5, 0.75);
+  interrupted.step(0.5, 0.75);
+  const double error = interrupted.error();
+  const Reconstruction before = interrupted.mesh();
+  EXPECT_THROW(interrupted.step(0.5, 0.75, cancelled), Cancelled);
+  EXPECT_EQ(interrupted.steps(), 1);
+  EXPECT_EQ(interrupted.error(), error);
+  EXPECT_TRUE(same_mesh(interrupted.mesh(), before));
+  for (int i = 0; i < 2; ++i) {
+    reference.step(0.5, 0.75);
+    interrupted.step(0.5, 0.75);
+  }
+  EXPECT_EQ(interrupted.steps(), 3);
+  EXPECT_EQ(interrupted.error(), reference.error());
+  EXPECT_TRUE(same_mesh(interrupted.mesh(), reference.mesh()));
+}
+
 Reconstruction evolved_mesh(const Problem& problem, const Seed& seed, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   LevelSetEvolution evolution(problem, seed);

@@ -44,9 +44,11 @@ std::shared_ptr<EvolutionObject> make_evolution(
                     .max_sweeps = max_sweeps,
                     .random_seed = random_seed.value_or(seed.random_seed)}};
   InterruptibleRun run;
+  const CancelFlag* flag = run.flag();
   auto object = std::make_shared<EvolutionObject>();
-  object->evolution = run.run([problem, labels = seed.seed, options]() mutable {
-    return std::make_shared<Evolution>(problem, std::move(labels), options);
+  object->evolution = run.run([problem, labels = seed.seed, options, flag]() mutable {
+    return std::make_shared<Evolution>(problem, std::move(labels), options,
+                                       RunControl(Observer{}, flag));
   });
   return object;
 }

@@ -53,3 +53,31 @@ def test_ctrl_c_stops_evolution_steps():
     finally:
         timer.cancel()
     assert "time" in sent and stopped - sent["time"] < 2.0
+
+
+def test_ctrl_c_stops_a_level_set_step_within_a_second():
+    """A 64^3 level-set step takes seconds (about 5 s on a loaded 2-core machine); the flag is
+    read inside it, so the worker itself stops soon after the signal (measured as the wait of
+    the next call, which waits for the worker), and the cancelled step is undone."""
+    problem = vamir.generate("spheres", res=64)
+    ev = vamir.Evolution(problem, vamir.seed(problem), strategy="levelset")
+    start = time.perf_counter()
+    e1 = ev.step()
+    step_seconds = time.perf_counter() - start
+    latencies = []
+    # Signals early in a step (moves, renormalization) and late (the measurement, half of it).
+    for fraction in [0.3, 0.75]:
+        timer, sent = interrupt_after(fraction * step_seconds)
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                ev.step()
+        finally:
+            timer.cancel()
+        assert "time" in sent, "the step ended before the signal"
+        assert ev.steps == 1  # waits for the worker to stop
+        latencies.append(time.perf_counter() - sent["time"])
+        assert ev.error() == e1, "the cancelled step changed the evolution"
+    print(f"level-set step {step_seconds:.2f} s; the worker stopped "
+          f"{', '.join(f'{t:.3f}' for t in latencies)} s after SIGINT")
+    assert max(latencies) < 2.0
+    assert ev.step() < e1 and ev.steps == 2

@@ -2,6 +2,7 @@
 
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/TopologyToLevelSet.h>
+#include <openvdb/util/NullInterrupter.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -11,6 +12,19 @@
 
 namespace vamir::levelset::detail {
 namespace {
+
+// OpenVDB's interrupter interface (util/NullInterrupter.h) over the run's cancellation flag: the
+// tool stops early when told, and the caller then throws Cancelled.
+class FlagInterrupter : public openvdb::util::NullInterrupter {
+ public:
+  explicit FlagInterrupter(const RunControl& control) : control_(control) {}
+  bool wasInterrupted(int = -1) override {
+    return control_.cancel && control_.cancel->load(std::memory_order_relaxed);
+  }
+
+ private:
+  const RunControl& control_;
+};
 
 using openvdb::Coord;
 using openvdb::CoordBBox;
@@ -126,7 +140,8 @@ bool block_mirrors_tiles(Accessor& acc, const CoordBBox& block, const VoxelLatti
   if (acc.probeConstLeaf(block.min()) || acc.isValueOn(block.min())) return false;
   const float value = acc.getValue(block.min());
   std::array<std::pair<int, int>, 3> source;
-  for (int a = 0; a < 3; ++a) source[a] = source_range(block.min()[a], block.max()[a], lattice.voxels[a]);
+  for (int a = 0; a < 3; ++a)
+    source[a] = source_range(block.min()[a], block.max()[a], lattice.voxels[a]);
   const auto first = [](int s) { return s & ~(leaf_dim - 1); };
   for (int z = first(source[2].first); z <= source[2].second; z += leaf_dim)
     for (int y = first(source[1].first); y <= source[1].second; y += leaf_dim)
@@ -174,7 +189,8 @@ std::vector<LeafGroup<FieldsT>> leaf_groups(FieldsT& fields) {
   std::sort(entries.begin(), entries.end());
   std::vector<LeafGroup<FieldsT>> groups;
   for (const auto& [origin, m] : entries) {
-    if (groups.empty() || groups.back().origin != origin) groups.push_back({origin, {}, {}, nullptr});
+    if (groups.empty() || groups.back().origin != origin)
+      groups.push_back({origin, {}, {}, nullptr});
     groups.back().materials.push_back(m);
     groups.back().leaves.push_back(fields.phi[m]->tree().probeLeaf(origin));
   }
@@ -219,7 +235,8 @@ Smallest smallest_two(const Group& g, openvdb::Index i, float w, MaterialId mate
 
 // One voxel of a leaf group: projects it and sets its label (project pass), then counts it.
 template <class Group>
-void partition_voxel(Group& g, openvdb::Index i, MaterialId previous, float w, PartitionCounts& counts) {
+void partition_voxel(Group& g, openvdb::Index i, MaterialId previous, float w,
+                     PartitionCounts& counts) {
   const Smallest s = smallest_two(g, i, w, previous);
   if (!s.in_band) return;
   ++counts.band_voxels;
@@ -240,7 +257,8 @@ void partition_voxel(Group& g, openvdb::Index i, MaterialId previous, float w, P
     }
   }
   int negative = inside_other ? 1 : 0;
-  for (std::size_t k = 0; k < g.materials.size(); ++k) negative += g.leaves[k]->getValue(i) < 0 ? 1 : 0;
+  for (std::size_t k = 0; k < g.materials.size(); ++k)
+    negative += g.leaves[k]->getValue(i) < 0 ? 1 : 0;
   if (negative == 1) ++counts.one_negative;
   if (negative == 0) ++counts.none_negative;
   if (negative > 1) ++counts.many_negative;
@@ -302,27 +320,39 @@ void mirror_ghosts(openvdb::FloatGrid& phi, const VoxelLattice& lattice) {
       }
 }
 
-Fields initial_fields(const Seed& seed, const VoxelLattice& lattice, int materials, int half_width) {
+Fields initial_fields(const Seed& seed, const VoxelLattice& lattice, int materials, int half_width,
+                      const RunControl& control) {
   Fields fields;
   fields.lattice = lattice;
   fields.background = float(half_width);
   fields.labels = seed_labels(seed, lattice);
   const std::vector<openvdb::MaskGrid::Ptr> masks =
       material_masks(*fields.labels, lattice, materials, ghost_layers + half_width);
+  control.check();
   fields.phi.resize(materials);
   for (int m = 0; m < materials; ++m) {
     if (masks[m]->tree().empty()) {
       fields.phi[m] = openvdb::FloatGrid::create(fields.background);
     } else {
-      fields.phi[m] = openvdb::tools::topologyToLevelSet(*masks[m], half_width, /*closingSteps=*/0,
-                                                         /*dilation=*/0, /*smoothingSteps=*/0);
+      FlagInterrupter interrupter(control);
+      fields.phi[m] =
+          openvdb::tools::topologyToLevelSet(*masks[m], half_width, /*closingSteps=*/0,
+                                             /*dilation=*/0, /*smoothingSteps=*/0, &interrupter);
     }
     fields.phi[m]->setGridClass(openvdb::GRID_LEVEL_SET);
     mirror_ghosts(*fields.phi[m], lattice);
+    control.check();
   }
   project_to_partition(fields);
   for (auto& phi : fields.phi) mirror_ghosts(*phi, lattice);
   return fields;
+}
+
+Fields deep_copy(const Fields& fields) {
+  Fields copy = fields;
+  for (auto& phi : copy.phi) phi = phi->deepCopy();
+  copy.labels = fields.labels->deepCopy();
+  return copy;
 }
 
 PartitionCounts project_to_partition(Fields& fields) {
@@ -353,7 +383,8 @@ std::vector<CellIndex> active_cells(const Fields& fields) {
   };
   for (const auto& phi : fields.phi)
     for (auto leaf = phi->tree().cbeginLeaf(); leaf; ++leaf) mark(leaf->getNodeBoundingBox());
-  for (auto leaf = fields.labels->tree().cbeginLeaf(); leaf; ++leaf) mark(leaf->getNodeBoundingBox());
+  for (auto leaf = fields.labels->tree().cbeginLeaf(); leaf; ++leaf)
+    mark(leaf->getNodeBoundingBox());
   std::vector<CellIndex> active;
   for (CellIndex c = 0; c < grid.cell_count(); ++c)
     if (flag[c]) active.push_back(c);

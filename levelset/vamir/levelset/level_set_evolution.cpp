@@ -35,7 +35,8 @@ void check_seed(const Problem& problem, const Seed& seed) {
     throw UsageError("Level-set strategy: the seed does not match the problem: " + what + ".");
   };
   const Grid& g = problem.grid;
-  if (seed.grid.dimension != g.dimension || seed.grid.cells() != g.cells()) fail("its grid differs");
+  if (seed.grid.dimension != g.dimension || seed.grid.cells() != g.cells())
+    fail("its grid differs");
   const std::size_t cells = std::size_t(g.cell_count());
   if (seed.cell_material.size() != cells || seed.subcell_offset.size() != cells)
     fail("its per-cell arrays do not have one entry per cell");
@@ -46,7 +47,8 @@ void check_seed(const Problem& problem, const Seed& seed) {
     const std::int64_t o = seed.subcell_offset[c];
     if (o < 0) {
       if (seed.cell_material[c] < 0 || seed.cell_material[c] >= n)
-        fail("pure cell " + std::to_string(c) + " names material " + std::to_string(seed.cell_material[c]));
+        fail("pure cell " + std::to_string(c) + " names material " +
+             std::to_string(seed.cell_material[c]));
     } else if (o + per_cell > std::int64_t(seed.subcell_labels.size())) {
       fail("cell " + std::to_string(c) + " has a subcell offset past the labels");
     }
@@ -88,7 +90,8 @@ struct CellErrors {
   std::vector<double> max_error;          // per slot, max_m |eps|
 };
 
-CellErrors cell_errors(const Problem& problem, const detail::CellVolumeTable& table, double cell_volume) {
+CellErrors cell_errors(const Problem& problem, const detail::CellVolumeTable& table,
+                       double cell_volume) {
   CellErrors errors;
   errors.max_error.reserve(table.cells.size());
   for (std::size_t s = 0; s < table.cells.size(); ++s) {
@@ -132,6 +135,14 @@ double uniform_cell_error(std::span<const MaterialFraction> given, MaterialId la
 
 }  // namespace
 
+// The volumes of one state of the fields and their errors against the problem.
+struct Measurement {
+  std::vector<CellIndex> active;
+  detail::CellVolumeTable table;
+  CellErrors errors;
+  double error = 0;
+};
+
 struct LevelSetEvolution::State {
   const Problem& problem;
   LevelSetOptions options;
@@ -143,44 +154,57 @@ struct LevelSetEvolution::State {
   double error = 0;
   int steps = 0;
 
-  State(const Problem& p, const Seed& seed, const LevelSetOptions& o) : problem(p), options(o) {
+  State(const Problem& p, const Seed& seed, const LevelSetOptions& o, const RunControl& control)
+      : problem(p), options(o) {
     const int r = o.resolution > 0 ? o.resolution : seed.subdivisions;
-    fields = detail::initial_fields(seed, voxel_lattice(p.grid, r), p.material_count(), o.half_width);
+    fields = detail::initial_fields(seed, voxel_lattice(p.grid, r), p.material_count(),
+                                    o.half_width, control);
     for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
       if (is_mixed(p.fractions.cell(c))) mixed.push_back(c);
-    measure();
+    take(measure(fields, control));
   }
 
   double cell_volume() const { return fields.lattice.cell_volume(); }
 
-  void measure() {
-    active = detail::active_cells(fields);
-    table = detail::cell_volumes(fields, active);
-    errors = cell_errors(problem, table, cell_volume());
+  // Step 4 (and the start): the exact volumes of `f`'s partition and E.
+  Measurement measure(const Fields& f, const RunControl& control) const {
+    Measurement out;
+    out.active = detail::active_cells(f);
+    out.table = detail::cell_volumes(f, out.active, control);
+    out.errors = cell_errors(problem, out.table, cell_volume());
     double sum = 0;
     for (CellIndex c : mixed) {
-      const std::int32_t s = table.slot[c];
-      sum += s >= 0 ? errors.max_error[s]
-                    : uniform_cell_error(problem.fractions.cell(c), detail::uniform_label(fields, c));
+      const std::int32_t s = out.table.slot[c];
+      sum += s >= 0 ? out.errors.max_error[s]
+                    : uniform_cell_error(problem.fractions.cell(c), detail::uniform_label(f, c));
     }
-    error = mixed.empty() ? 0 : sum / double(mixed.size());
+    out.error = mixed.empty() ? 0 : sum / double(mixed.size());
+    return out;
+  }
+
+  void take(Measurement&& m) {
+    active = std::move(m.active);
+    table = std::move(m.table);
+    errors = std::move(m.errors);
+    error = m.error;
   }
 
   // eps(c, m) after the last measurement.
   double eps(CellIndex c, MaterialId m) const {
     const std::int32_t s = table.slot[c];
-    if (s < 0) return (detail::uniform_label(fields, c) == m ? 1.0 : 0.0) - problem.fractions.of(c, m);
+    if (s < 0)
+      return (detail::uniform_label(fields, c) == m ? 1.0 : 0.0) - problem.fractions.of(c, m);
     for (std::int64_t k = errors.offsets[s]; k < errors.offsets[s + 1]; ++k)
       if (errors.entries[k].material == m) return errors.entries[k].fraction;
     return 0;
   }
 
-  // Step 1: every band voxel of the domain moves m's front (read from the previous state, written
-  // to a second leaf buffer).
-  void move_front(MaterialId m, double alpha, double beta) {
-    openvdb::FloatGrid& phi = *fields.phi[m];
+  // Step 1: every band voxel of the domain moves m's front in `next` (read from the previous
+  // state, written to a second leaf buffer), eps from the last measurement.
+  void move_front(Fields& next, MaterialId m, double alpha, double beta) const {
+    openvdb::FloatGrid& phi = *next.phi[m];
     if (phi.tree().leafCount() == 0) return;
-    const VoxelLattice& lattice = fields.lattice;
+    const VoxelLattice& lattice = next.lattice;
     const double curvature_weight = alpha / (lattice.dimension() - 1);
     const double volume_weight = beta * lattice.resolution;
     const double limit = options.max_step;
@@ -215,10 +239,11 @@ struct LevelSetEvolution::State {
   // except that the voxels next to the interface keep their values: renormalizing them too moves
   // the interface a little every step (rounding corners and junctions), a drift that the volume
   // term has to undo and that wins once the weights are annealed.
-  void renormalize(MaterialId m) {
-    openvdb::FloatGrid& phi = *fields.phi[m];
+  void renormalize(Fields& next, MaterialId m) const {
+    openvdb::FloatGrid& phi = *next.phi[m];
     if (phi.tree().leafCount() == 0) return;
-    openvdb::tools::dilateActiveValues(phi.tree(), 1, openvdb::tools::NN_FACE, openvdb::tools::IGNORE_TILES);
+    openvdb::tools::dilateActiveValues(phi.tree(), 1, openvdb::tools::NN_FACE,
+                                       openvdb::tools::IGNORE_TILES);
     const MaskTree away = away_from_interface(phi);
     openvdb::tools::LevelSetTracker<openvdb::FloatGrid> tracker(phi);
     tracker.setSpatialScheme(openvdb::math::HJWENO5_BIAS);
@@ -226,30 +251,46 @@ struct LevelSetEvolution::State {
     tracker.setNormCount(options.normalize_iterations);
     tracker.normalize(&away);
     tracker.prune();
-    detail::mirror_ghosts(phi, fields.lattice);
+    detail::mirror_ghosts(phi, next.lattice);
   }
 
-  void step(double alpha, double beta) {
-    for (MaterialId m = 0; m < fields.material_count(); ++m) move_front(m, alpha, beta);
-    for (MaterialId m = 0; m < fields.material_count(); ++m) renormalize(m);
-    detail::project_to_partition(fields);
-    for (auto& phi : fields.phi) detail::mirror_ghosts(*phi, fields.lattice);
-    measure();
+  // The stages run on a copy of the fields, taken only when the step is complete: a step
+  // cancelled between its stages (after every material's move and renormalization, and inside
+  // the measurement) leaves the evolution as it was. The copy costs about 1% of a step.
+  void step(double alpha, double beta, const RunControl& control) {
+    Fields next = detail::deep_copy(fields);
+    const int materials = next.material_count();
+    for (MaterialId m = 0; m < materials; ++m) {
+      move_front(next, m, alpha, beta);
+      control.check();
+    }
+    for (MaterialId m = 0; m < materials; ++m) {
+      renormalize(next, m);
+      control.check();
+    }
+    detail::project_to_partition(next);
+    for (auto& phi : next.phi) detail::mirror_ghosts(*phi, next.lattice);
+    control.check();
+    Measurement measured = measure(next, control);
+    fields = std::move(next);
+    take(std::move(measured));
     ++steps;
   }
 };
 
 LevelSetEvolution::LevelSetEvolution(const Problem& problem, const Seed& seed,
-                                     const LevelSetOptions& options) {
+                                     const LevelSetOptions& options, const RunControl& control) {
   check_options(options);
   check_seed(problem, seed);
   initialize_openvdb();
-  state_ = std::make_unique<State>(problem, seed, options);
+  state_ = std::make_unique<State>(problem, seed, options, control);
 }
 
 LevelSetEvolution::~LevelSetEvolution() = default;
 
-void LevelSetEvolution::step(double alpha, double beta) { state_->step(alpha, beta); }
+void LevelSetEvolution::step(double alpha, double beta, const RunControl& control) {
+  state_->step(alpha, beta, control);
+}
 double LevelSetEvolution::error() const { return state_->error; }
 int LevelSetEvolution::steps() const { return state_->steps; }
 int LevelSetEvolution::resolution() const { return state_->fields.lattice.resolution; }
@@ -299,7 +340,8 @@ openvdb::Vec3d voxel_size(const VoxelLattice& lattice) {
   const Grid& g = lattice.grid;
   const CellCoord n = g.cells();
   openvdb::Vec3d v;
-  for (int a = 0; a < 3; ++a) v[a] = (g.nodes[a].back() - g.nodes[a].front()) / n[a] / lattice.resolution;
+  for (int a = 0; a < 3; ++a)
+    v[a] = (g.nodes[a].back() - g.nodes[a].front()) / n[a] / lattice.resolution;
   if (g.dimension == 2) v[2] = v[0];
   return v;
 }
@@ -308,7 +350,8 @@ openvdb::FloatGrid::Ptr saved_grid(const openvdb::FloatGrid& phi, const VoxelLat
                                    const std::string& name, MaterialId id) {
   openvdb::FloatGrid::Ptr grid = phi.deepCopy();
   const VoxelCoord& n = lattice.voxels;
-  grid->tree().clip(openvdb::CoordBBox(openvdb::Coord(0, 0, 0), openvdb::Coord(n[0] - 1, n[1] - 1, n[2] - 1)));
+  grid->tree().clip(
+      openvdb::CoordBBox(openvdb::Coord(0, 0, 0), openvdb::Coord(n[0] - 1, n[1] - 1, n[2] - 1)));
   std::string units = "voxels";
   if (lattice.grid.is_uniform()) {
     const openvdb::Vec3d v = voxel_size(lattice);
@@ -318,7 +361,8 @@ openvdb::FloatGrid::Ptr saved_grid(const openvdb::FloatGrid& phi, const VoxelLat
     transform->preScale(v);
     transform->postTranslate(origin + 0.5 * v);
     grid->setTransform(transform);
-    const bool cubic = std::abs(v[1] - v[0]) <= 1e-12 * v[0] && std::abs(v[2] - v[0]) <= 1e-12 * v[0];
+    const bool cubic =
+        std::abs(v[1] - v[0]) <= 1e-12 * v[0] && std::abs(v[2] - v[0]) <= 1e-12 * v[0];
     if (cubic) {
       const float scale = float(v[0]);
       for (auto it = grid->beginValueOn(); it; ++it) it.setValue(*it * scale);
@@ -341,7 +385,8 @@ void LevelSetEvolution::save(const std::string& path) const {
   const State& s = *state_;
   openvdb::GridPtrVec grids;
   for (MaterialId m = 0; m < s.fields.material_count(); ++m) {
-    const std::string name = m < int(s.problem.materials.size()) ? s.problem.materials[m] : std::string();
+    const std::string name =
+        m < int(s.problem.materials.size()) ? s.problem.materials[m] : std::string();
     grids.push_back(saved_grid(*s.fields.phi[m], s.fields.lattice, name, m));
   }
   write_atomically(path, [&](std::ostream& os) { openvdb::io::Stream(os).write(grids); });
@@ -357,7 +402,7 @@ LevelSetRun run_evolution(LevelSetEvolution& evolution, const LevelSetOptions& o
                               .max_anneals = options.max_anneals},
                              options.alpha, options.beta, evolution.error());
   while (evolution.steps() < options.max_steps && schedule.best() > options.tolerance) {
-    evolution.step(schedule.alpha(), schedule.beta());
+    evolution.step(schedule.alpha(), schedule.beta(), control);
     const double e = evolution.error();
     run.trace.push_back({evolution.steps(), e});
     control.report(run.trace.back());

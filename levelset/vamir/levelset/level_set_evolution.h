@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "vamir/levelset/levelset_options.h"
+#include "vamir/metric/score.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
-#include "vamir/metric/score.h"
-#include "vamir/topology/seed.h"
 #include "vamir/strategy/strategy.h"
+#include "vamir/topology/seed.h"
 
 namespace vamir::levelset {
 
@@ -47,17 +47,24 @@ struct PartitionDiagnostics {
 /// The evolving level sets (state kept across steps).
 class LevelSetEvolution {
  public:
-  /// Builds the initial level sets from `seed` and measures them.
+  /// Builds the initial level sets from `seed` and measures them; control's flag is checked
+  /// after every material's level set and inside the measurement.
   /// \pre problem and seed outlive this object.
   /// \throw UsageError when the seed does not match the problem (grid size, dimension, per-cell
   /// array sizes) or names a material outside it, or an option is out of range (check_options).
-  LevelSetEvolution(const Problem& problem, const Seed& seed, const LevelSetOptions& options = {});
+  /// \throw Cancelled when control's flag is set.
+  LevelSetEvolution(const Problem& problem, const Seed& seed, const LevelSetOptions& options = {},
+                    const RunControl& control = {});
   ~LevelSetEvolution();
   LevelSetEvolution(const LevelSetEvolution&) = delete;
   LevelSetEvolution& operator=(const LevelSetEvolution&) = delete;
 
   /// One step with the given weights (see the header comment), then a new measurement.
-  void step(double alpha, double beta);
+  /// control's flag is checked after every material's move and renormalization, after the
+  /// coupling and inside the measurement (no stage between two checks takes more than a few
+  /// tenths of a second at 64^3); a cancelled step leaves the evolution as it was before it.
+  /// \throw Cancelled when control's flag is set.
+  void step(double alpha, double beta, const RunControl& control = {});
   /// The paper's E from the measured volumes: mean over mixed cells of max_i |eps(c, i)|.
   double error() const;
   /// The measured volumes in the metric's layout (world units; entries of exactly 0 omitted).
@@ -71,8 +78,8 @@ class LevelSetEvolution {
   /// Writes the level sets to `path` (OpenVDB file, written through a temporary file renamed on
   /// success): one openvdb::FloatGrid per material, named after it (or "material<i>" when
   /// unnamed), class level set, holding the domain voxels only (2D: the one-voxel slab). On a
-  /// uniform grid the grids carry the world transform (voxel centres at cell corner + (i + 1/2) h/R)
-  /// and, when the voxels are cubes, world-unit distances; otherwise index space (voxel units,
+  /// uniform grid the grids carry the world transform (voxel centres at cell corner + (i + 1/2)
+  /// h/R) and, when the voxels are cubes, world-unit distances; otherwise index space (voxel units,
   /// identity transform) with the grid's node coordinates left to the reconstruction file.
   /// Metadata: "vamir_voxels_per_cell" (R), "vamir_dimension", "vamir_distance_units"
   /// ("world" or "voxels"), "vamir_material_id".

@@ -19,13 +19,15 @@ StrategyResult LevelSetStrategy::evolve(const Problem& problem, const Seed& seed
                                         const RunControl& control) const {
   StrategyResult result;
   auto start = std::chrono::steady_clock::now();
-  LevelSetEvolution evolution(problem, seed, options_);
+  LevelSetEvolution evolution(problem, seed, options_, control);
   result.stage_seconds.emplace_back("level_sets", seconds_since(start));
   start = std::chrono::steady_clock::now();
   const LevelSetRun run = run_evolution(evolution, options_, control);
   result.stage_seconds.emplace_back("evolve", seconds_since(start));
   start = std::chrono::steady_clock::now();
+  control.check();
   result.reconstruction = evolution.mesh();
+  control.check();
   result.stage_seconds.emplace_back("extract", seconds_since(start));
   if (!options_.save_path.empty()) {
     start = std::chrono::steady_clock::now();

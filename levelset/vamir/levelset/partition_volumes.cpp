@@ -1,4 +1,6 @@
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include <algorithm>
 #include <array>
@@ -164,10 +166,24 @@ class CellIntegrator {
 
 }  // namespace
 
-CellVolumeTable cell_volumes(const Fields& fields, const std::vector<CellIndex>& active) {
+CellVolumeTable cell_volumes(const Fields& fields, const std::vector<CellIndex>& active,
+                             const RunControl& control) {
   std::vector<CellIntegral> integrals(active.size());
-  tbb::parallel_for(std::size_t(0), active.size(),
-                    [&](std::size_t i) { integrals[i] = CellIntegrator(fields, active[i]).run(); });
+  // Blocks of at most cells_per_block cells (tens of milliseconds), each skipped once the run is
+  // cancelled, so that a cancelled measurement ends within a block per thread.
+  constexpr std::size_t cells_per_block = 256;
+  const auto cancelled = [&] {
+    return control.cancel && control.cancel->load(std::memory_order_relaxed);
+  };
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, active.size(), cells_per_block),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        if (cancelled()) return;
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+          integrals[i] = CellIntegrator(fields, active[i]).run();
+      },
+      tbb::simple_partitioner());
+  control.check();
   CellVolumeTable table;
   table.cells = active;
   table.slot.assign(fields.lattice.grid.cell_count(), -1);

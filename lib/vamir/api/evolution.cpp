@@ -80,14 +80,14 @@ class ExplicitStepper : public Stepper {
 class LevelSetStepper : public Stepper {
  public:
   LevelSetStepper(std::shared_ptr<const Problem> problem, Seed seed,
-                  const levelset::LevelSetOptions& options)
+                  const levelset::LevelSetOptions& options, const RunControl& control)
       : problem_(std::move(problem)),
         seed_(std::move(seed)),
-        evolution_(*problem_, seed_, options) {}
+        evolution_(*problem_, seed_, options, control) {}
 
   void step(double alpha, double beta, const RunControl& control) override {
     control.check();
-    evolution_.step(alpha, beta);
+    evolution_.step(alpha, beta, control);
   }
   double error() const override { return evolution_.error(); }
   Reconstruction mesh() const override { return evolution_.mesh(); }
@@ -136,7 +136,7 @@ Started start_explicit(std::shared_ptr<const Problem> problem, const Seed& seed,
 }
 
 Started start_levelset(std::shared_ptr<const Problem> problem, Seed seed,
-                       const EvolutionParameters& parameters) {
+                       const EvolutionParameters& parameters, const RunControl& control) {
   Started s;
   const levelset::LevelSetOptions o = levelset::levelset_options(parameters);
   s.schedule = {.annealing = {.stall_sweeps = o.stall_steps,
@@ -150,7 +150,7 @@ Started start_levelset(std::shared_ptr<const Problem> problem, Seed seed,
                 .max_steps = o.max_steps,
                 .smoothing_steps = 0,
                 .subdivision_interval = 0};
-  s.stepper = std::make_unique<LevelSetStepper>(std::move(problem), std::move(seed), o);
+  s.stepper = std::make_unique<LevelSetStepper>(std::move(problem), std::move(seed), o, control);
   return s;
 }
 
@@ -164,7 +164,7 @@ struct Evolution::State {
 };
 
 Evolution::Evolution(std::shared_ptr<const Problem> problem, Seed seed,
-                     const EvolutionOptions& options)
+                     const EvolutionOptions& options, const RunControl& control)
     : state_(std::make_unique<State>()) {
   if (!problem) throw UsageError("Evolution needs a problem.");
   state_->strategy = options.strategy;
@@ -172,11 +172,12 @@ Evolution::Evolution(std::shared_ptr<const Problem> problem, Seed seed,
   if (options.strategy == "explicit")
     started = start_explicit(std::move(problem), seed, options.evolution);
   else if (options.strategy == "levelset")
-    started = start_levelset(std::move(problem), std::move(seed), options.evolution);
+    started = start_levelset(std::move(problem), std::move(seed), options.evolution, control);
   else
     throw UsageError("Unknown evolution '" + options.strategy +
                      "': only the explicit and levelset strategies are stepped (known: explicit, "
                      "levelset).");
+  control.check();
   state_->schedule = started.schedule;
   state_->stepper = std::move(started.stepper);
   state_->alpha = state_->schedule.alpha;

@@ -58,16 +58,20 @@ class Evolution {
  public:
   /// Starts the named strategy's evolution from `seed`: the explicit strategy from its seed mesh
   /// (topology/seed_mesh.h), the level set from the Seed's labels.
+  /// control's flag is checked while the level sets are built (seconds on a 64^3 grid).
   /// \pre seed was computed from *problem.
   /// \throw UsageError on another strategy name or parameter values the strategy rejects.
-  Evolution(std::shared_ptr<const Problem> problem, Seed seed,
-            const EvolutionOptions& options = {});
+  /// \throw Cancelled when control's flag is set.
+  Evolution(std::shared_ptr<const Problem> problem, Seed seed, const EvolutionOptions& options = {},
+            const RunControl& control = {});
   ~Evolution();
   Evolution(const Evolution&) = delete;
   Evolution& operator=(const Evolution&) = delete;
 
   /// One sweep (level set: one step) with the current weights; returns error().
-  /// \throw Cancelled when control's flag is set (checked between the structural passes).
+  /// \throw Cancelled when control's flag is set: explicit, checked between the structural
+  /// passes; level set, inside the step (LevelSetEvolution::step), which a cancelled step leaves
+  /// as it was.
   double step(const RunControl& control = {});
   /// The paper's E from the evolution's own volumes: mean over mixed cells of max_i |eps(c, i)|
   /// (fraction units). Reports take theirs from the metric (score.h) of mesh().

@@ -56,9 +56,13 @@ ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& 
   result.reconstruction.materials = problem.materials;
   throw_if_cancelled(options.cancel);
 
+  // The metric takes seconds on a 64^3 grid: the flag is read between its parts too.
   const RegionVolumes volumes = region_volumes(problem.grid, result.reconstruction);
+  throw_if_cancelled(options.cancel);
   result.score = score(problem, result.reconstruction, volumes);
+  throw_if_cancelled(options.cancel);
   result.cleaned_score = score(cleaned.problem, result.reconstruction, volumes);
+  throw_if_cancelled(options.cancel);
   result.mean_normal_angle = mean_normal_angle(result.reconstruction);
   result.seed_mean_normal_angle = mean_normal_angle(seed_mesh(labels));
   result.seconds.score = clock.lap();

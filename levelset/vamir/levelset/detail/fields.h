@@ -19,6 +19,7 @@
 
 #include "vamir/fractions.h"
 #include "vamir/levelset/voxel_lattice.h"
+#include "vamir/strategy/strategy.h"
 #include "vamir/topology/seed.h"
 
 namespace vamir::levelset::detail {
@@ -43,18 +44,24 @@ inline VoxelCoord voxel(const openvdb::Coord& c) { return {c.x(), c.y(), c.z()};
 /// and phi[m] is OpenVDB's topologyToLevelSet of material m's voxels (and their mirror images),
 /// whose zero crossing lies on the voxel faces between m and the rest: on the seed's interface.
 /// \pre the seed's labels are in [0, materials).
-Fields initial_fields(const Seed& seed, const VoxelLattice& lattice, int materials, int half_width);
+/// `control` is checked after every material's level set.
+/// \throw Cancelled when control's flag is set.
+Fields initial_fields(const Seed& seed, const VoxelLattice& lattice, int materials, int half_width,
+                      const RunControl& control = {});
+
+/// A copy sharing nothing with `fields` (every grid deep-copied).
+Fields deep_copy(const Fields& fields);
 
 /// Rewrites the ghost layers of `phi` from the domain voxels they mirror (value and active state)
 /// and deactivates everything further outside.
 void mirror_ghosts(openvdb::FloatGrid& phi, const VoxelLattice& lattice);
 
 struct PartitionCounts {
-  std::int64_t band_voxels = 0;   ///< domain voxels in the united band topology
-  std::int64_t one_negative = 0;  ///< ... where exactly one material's value is negative
-  std::int64_t none_negative = 0; ///< ... where none is (vacuum)
-  std::int64_t many_negative = 0; ///< ... where several are (overlap)
-  std::int64_t unlabeled = 0;     ///< domain voxels of the united topology without a label
+  std::int64_t band_voxels = 0;    ///< domain voxels in the united band topology
+  std::int64_t one_negative = 0;   ///< ... where exactly one material's value is negative
+  std::int64_t none_negative = 0;  ///< ... where none is (vacuum)
+  std::int64_t many_negative = 0;  ///< ... where several are (overlap)
+  std::int64_t unlabeled = 0;      ///< domain voxels of the united topology without a label
 };
 
 /// The multi-region coupling of Losasso, Fedkiw and Osher (2006) over the union of the bands'

@@ -31,16 +31,17 @@
 
 #include "vamir/levelset/detail/fields.h"
 #include "vamir/reconstruction.h"
+#include "vamir/strategy/strategy.h"
 
 namespace vamir::levelset::detail {
 
 /// Per active cell, the index-space volume (voxel units: a cell holds R^dim) of every material's
 /// region inside it. Cells not in the table are uniform (uniform_label).
 struct CellVolumeTable {
-  std::vector<CellIndex> cells;          ///< active cells, ascending
-  std::vector<std::int32_t> slot;        ///< per grid cell: its index in `cells`, or -1
-  std::vector<std::int64_t> offsets{0};  ///< CSR offsets into entries, one range per slot
-  std::vector<MaterialFraction> entries; ///< sorted by material; .fraction holds the volume
+  std::vector<CellIndex> cells;           ///< active cells, ascending
+  std::vector<std::int32_t> slot;         ///< per grid cell: its index in `cells`, or -1
+  std::vector<std::int64_t> offsets{0};   ///< CSR offsets into entries, one range per slot
+  std::vector<MaterialFraction> entries;  ///< sorted by material; .fraction holds the volume
 
   std::span<const MaterialFraction> volumes(std::int32_t s) const {
     return {entries.data() + offsets[s], std::size_t(offsets[s + 1] - offsets[s])};
@@ -48,8 +49,11 @@ struct CellVolumeTable {
 };
 
 /// The exact volumes of the partition's regions in `active` cells (from active_cells).
-/// Deterministic for any thread count.
-CellVolumeTable cell_volumes(const Fields& fields, const std::vector<CellIndex>& active);
+/// Deterministic for any thread count. `control`'s flag is read between blocks of cells (the
+/// integration takes seconds on a 64^3 grid).
+/// \throw Cancelled when the flag is set.
+CellVolumeTable cell_volumes(const Fields& fields, const std::vector<CellIndex>& active,
+                             const RunControl& control = {});
 
 /// The partition's interface mesh in world units (VoxelLattice::world), `materials` left empty.
 /// Deterministic for any thread count.
