@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "series.h"
 #include "vamir/error.h"
 #include "vamir/io/npy_io.h"
 
@@ -39,7 +40,7 @@ Vec3 axis_values(const std::string& text, const char* option, Vec3 fallback) {
 
 }  // namespace
 
-void add_input_options(CLI::App* command, ReadOptions& options) {
+void add_input_options(CLI::App* command, ReadOptions& options, TimeSeries times) {
   // One comma-separated argument each, so that a positional argument after them stays positional.
   command->add_option_function<std::string>(
       "--spacing",
@@ -53,9 +54,21 @@ void add_input_options(CLI::App* command, ReadOptions& options) {
         options.origin = axis_values(text, "--origin", NpyReadOptions{}.origin);
       },
       ".npy input: the grid's lowest corner X, or X,Y[,Z] (default 0)");
+  const std::string name = command->get_name();
   command->add_option_function<std::string>(
-      "--time", [&options](const std::string& text) { options.time = text; },
-      "OpenFOAM case directory: the time to read, by name or value, or latest (default latest)");
+      "--time",
+      [&options, times, name](const std::string& text) {
+        options.time = text;
+        if (times == TimeSeries::one_time && is_series(options))
+          throw UsageError(name + " --time " + text +
+                           ": only reconstruct takes a series of times (all, or T1,T2,...); " +
+                           name + " reads one time, by name or value, or latest");
+      },
+      times == TimeSeries::series
+          ? "OpenFOAM case directory: the time to read, by name or value, or latest (default "
+            "latest); all or T1,T2,... for a series (-o OUT_{time}.vtp)"
+          : "OpenFOAM case directory: the time to read, by name or value, or latest (default "
+            "latest)");
 }
 
 }  // namespace vamir::cli

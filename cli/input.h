@@ -8,8 +8,13 @@
 
 namespace vamir::cli {
 
+/// Whether a command's --time takes a series of times (series.h) or one time.
+enum class TimeSeries { one_time, series };
+
 /// Adds --spacing and --origin to `command` (one value for every axis, or one per axis) and
-/// --time.
-void add_input_options(CLI::App* command, ReadOptions& options);
+/// --time. With TimeSeries::one_time, a --time naming several ("all", T1,T2,...) is a usage
+/// error saying which commands take a series.
+void add_input_options(CLI::App* command, ReadOptions& options,
+                       TimeSeries times = TimeSeries::one_time);
 
 }  // namespace vamir::cli

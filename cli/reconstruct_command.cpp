@@ -128,7 +128,7 @@ void add_reconstruct_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "reconstruct", "Reconstruct smooth, volume-accurate interfaces from a fraction file");
   cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
-  add_input_options(cmd, args->input_options);
+  add_input_options(cmd, args->input_options, TimeSeries::series);
   cmd->add_option("--strategy", args->strategy,
                   "Evolution strategy (" + comma_list(default_registry().names()) + ")")
       ->capture_default_str();

@@ -322,6 +322,21 @@ class Series(Temp):
         self.assertIn("{time}", r.stderr)
         self.assertEqual(run("reconstruct", VTU, "--time", "all", "-o", self.path("v_{time}.vtp")).returncode, 2)
 
+    def test_only_reconstruct_takes_a_series(self):
+        mesh = self.reconstruct(CASE, "dam.vtp")
+        commands = {"info": [], "score": [mesh], "seed": ["-o", self.path("s.vtp")], "compare": [],
+                    "render": ["-o", self.path("r.png")], "convert": ["-o", self.path("c.vtr")]}
+        for command, rest in commands.items():
+            for times in ("all", "0,0.05"):
+                r = run(command, CASE, "--time", times, *rest)
+                self.assertEqual(r.returncode, 2, (command, times, r.stderr))
+                self.assertEqual(r.stdout, "")
+                lines = r.stderr.strip().split("\n")
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertIn(f"{command} --time {times}: only reconstruct takes a series", lines[0])
+            self.assertEqual(run(command, CASE, "--time", "0.025", *rest).returncode, 0, command)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["c.vtr", "dam.vtp", "r.png", "s.vtp"])
+
     def test_a_failed_step_names_its_time_and_ends_the_collection(self):
         copy = self.path("case")
         shutil.copytree(CASE, copy, ignore=shutil.ignore_patterns("VTK"))
