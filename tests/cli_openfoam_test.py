@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import xml.etree.ElementTree as ElementTree
 
 import numpy
 import vtk
@@ -24,6 +25,8 @@ CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "openfoam", "ca
 CASE = os.path.join(CASES, "damBreak2d")
 DECOMPOSED = os.path.join(CASES, "damBreak2d_decomposed")
 VTU = os.path.join(CASE, "VTK", "damBreak2d_0", "internal.vtu")  # foamToVTK of time 0.05
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA_CASE = os.path.join(SOURCE, "data", "openfoam", "damBreak")
 
 
 def run(*args):
@@ -296,7 +299,6 @@ class Encodings(Temp):
 class Series(Temp):
     def collection(self, path):
         """(time, file) of each DataSet of a .pvd, each file opened with VTK's reader."""
-        import xml.etree.ElementTree as ElementTree
         root = ElementTree.parse(path).getroot()
         self.assertEqual(root.get("type"), "Collection")
         steps = []
@@ -352,6 +354,38 @@ class Series(Temp):
         self.assertTrue(r.stderr.startswith("vamir: error: time 0.05: " + alpha), r.stderr)
         self.assertEqual([t for t, _ in self.collection(self.path("dam.pvd"))], [0.0, 0.025])
         self.assertFalse(os.path.exists(self.path("dam_0.05.vtp")))
+
+
+class BundledCase(Temp):
+    """data/openfoam/damBreak, the case the README's OpenFOAM section runs."""
+
+    def test_the_readme_commands_work(self):
+        with open(os.path.join(SOURCE, "README.md")) as f:
+            commands = [line.split()[1:] for line in f
+                        if line.startswith("    vamir ") and "data/openfoam/damBreak" in line]
+        self.assertGreaterEqual(len(commands), 3)
+        for args in commands:
+            args = [DATA_CASE if a == "data/openfoam/damBreak" else a for a in args]
+            r = subprocess.run([VAMIR, *args], capture_output=True, text=True, cwd=self.dir)
+            self.assertEqual(r.returncode, 0, (args, r.stderr))
+        self.assertGreater(len(read_mesh(self.path("dam.vtp"))[0]), 0)
+        root = ElementTree.parse(self.path("dam.pvd")).getroot()
+        times = [float(d.get("timestep")) for d in root.find("Collection").findall("DataSet")]
+        self.assertEqual(times, [0.0, 0.05, 0.1, 0.15, 0.2])
+
+    def test_its_vtu_is_its_latest_time(self):
+        case, vtu = self.path("case.vtr"), self.path("vtu.vtr")
+        self.assertEqual(run("convert", DATA_CASE, "-o", case).returncode, 0)
+        vtu_file = os.path.join(DATA_CASE, "VTK", "damBreak_0", "internal.vtu")
+        self.assertEqual(run("convert", vtu_file, "-o", vtu).returncode, 0)
+        (case_nodes, case_arrays), (vtu_nodes, vtu_arrays) = read_vtr(case), read_vtr(vtu)
+        for a, b in zip(case_nodes, vtu_nodes):
+            numpy.testing.assert_allclose(a, b, rtol=0, atol=1e-7)  # Float32 points
+        self.assertEqual(len(case_nodes[0]), 33)
+        water = case_arrays["vf_water"]
+        self.assertGreater(numpy.count_nonzero((water > 0) & (water < 1)), 50)
+        # The .vtu's Float32 alpha against the case's ASCII digits (6 significant).
+        numpy.testing.assert_allclose(vtu_arrays["vf_water"], water, rtol=0, atol=1e-6)
 
 
 class BadCases(Temp):

@@ -13,6 +13,9 @@
 #   split_cell             a 3x3x3 mesh whose first cell refineMesh split into 8
 #   hole2d                 a 3x3 mesh without its middle cell (subsetMesh), as an obstacle leaves
 #   multiphase2d           multiphaseInterFoam with 4 phases on 12x12 cells, a few steps
+#
+# `make_test_cases.sh --data` writes instead the case bundled for users, data/openfoam/damBreak:
+# the same dam break on 32x32 cells, every 0.05 s up to 0.2 s, and foamToVTK of its latest time.
 set -eu
 here="$(cd "$(dirname "$0")" && pwd)"
 out="$here/cases"
@@ -224,6 +227,29 @@ EOF
   rm -f log.*
 }
 
+dam_break_data() {
+  new_case "$here/../../data/openfoam/damBreak"
+  control_dict interFoam 0.2 0.001 50 > system/controlDict
+  fv_schemes > system/fvSchemes
+  fv_solution "alpha.water.*" 1 > system/fvSolution
+  block_mesh 0.584 0.584 0.0146 32 32 1 empty > system/blockMeshDict
+  transport_two_phase > constant/transportProperties
+  common_constant
+  initial_fields empty water
+  { header dictionary setFieldsDict system
+    cat <<'EOF'
+defaultFieldValues ( volScalarFieldValue alpha.water 0 );
+regions ( boxToCell { box (0 0 -1) (0.1461 0.292 1); fieldValues ( volScalarFieldValue alpha.water 1 ); } );
+EOF
+  } > system/setFieldsDict
+  run blockMesh
+  run setFields
+  run interFoam
+  prune_times with_flow 0 0.05 0.1 0.15 0.2
+  run foamToVTK -latestTime -fields '(alpha.water)' -no-boundary -no-point-data
+  rm -f log.*
+}
+
 converted_copy() {  # converted_copy NAME FORMAT COMPRESSION
   rm -rf "$out/$1"; cp -r "$out/damBreak2d" "$out/$1"; cd "$out/$1"
   rm -rf VTK
@@ -425,6 +451,11 @@ EOF
   rm -f log.*
 }
 
+if [ "${1:-}" = --data ]; then
+  dam_break_data
+  du -sh "$here/../../data/openfoam/damBreak"
+  exit 0
+fi
 mkdir -p "$out"
 dam_break_2d
 converted_copy damBreak2d_binary binary off
