@@ -78,6 +78,11 @@ add_test(NAME vtk_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback_test.py $<TARGET_FILE:fraction_io_roundtrip_tool>)
 set_tests_properties(vtk_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# VTK's parallel indexes (.pvti, .pvtr, .pvtu) written by VTK's parallel writers, read by vamir.
+add_test(NAME vtk_parallel_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_parallel_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(vtk_parallel_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Reconstruction files read back by VTK itself, and VTK's polydata read by vamir, in Debian's Python.
 add_executable(reconstruction_io_tool reconstruction_io_tool.cpp)
 target_link_libraries(reconstruction_io_tool PRIVATE vamir_meshio nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(vamir_io STATIC
   vtk_dataset.cpp
   vtk_legacy.cpp
   vtk_legacy_writer.cpp
+  vtk_parallel.cpp
   vtk_unstructured.cpp
   vtk_xml.cpp
   xml.cpp

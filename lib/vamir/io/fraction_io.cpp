@@ -1,10 +1,7 @@
 #include "vamir/io/fraction_io.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "vamir/atomic_file.h"
@@ -50,22 +47,6 @@ std::string extension_of(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   return ext;
-}
-
-std::string file_bytes(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(
-        path + ": " +
-        (std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(path + ": cannot read the file size (" + ec.message() + ")");
-  std::string bytes(size, '\0');
-  if (!in.read(bytes.data(), std::streamsize(size)))
-    throw InputError(path + ": reading the file failed (" + std::strerror(errno) + ")");
-  return bytes;
 }
 
 bool starts_with(std::string_view s, std::string_view prefix) {

@@ -29,8 +29,10 @@
 //
 // Encodings read: legacy ASCII and BINARY (big-endian); XML ascii, inline base64 binary and
 // appended data (raw or base64) with header_type UInt32 or UInt64, either byte order, uncompressed
-// or compressed with vtkZLibDataCompressor; Int8..UInt64, Float32 and Float64 arrays. Only a
-// single Piece covering the whole extent is read (what serial VTK writers produce). vamir writes
+// or compressed with vtkZLibDataCompressor; Int8..UInt64, Float32 and Float64 arrays. A .vti or
+// .vtr file holds a single Piece covering the whole extent (what serial VTK writers produce); a
+// parallel index (.pvti, .pvtr, .pvtu: PImageData, PRectilinearGrid, PUnstructuredGrid) names
+// piece files that are read and assembled into one grid (detail/vtk_parallel.h). vamir writes
 // Float64 values (ASCII in shortest round-trip form), UInt64 headers, little-endian XML,
 // uncompressed; legacy files get STRUCTURED_POINTS for uniform grids, RECTILINEAR_GRID otherwise,
 // and all arrays in one CELL_DATA FIELD block (which VTK readers load without options), component
@@ -70,7 +72,7 @@ struct WriteOptions {
 
 /// Reads a fraction file. The format is recognized from the content (a legacy header
 /// `# vtk DataFile Version` or an XML `<VTKFile type="...">` of ImageData, RectilinearGrid or
-/// UnstructuredGrid), whatever the extension. The problem is validated (vamir::validate).
+/// UnstructuredGrid, or a parallel index of one of them), whatever the extension. The problem is validated (vamir::validate).
 /// \throw InputError, with a one-line message starting with `path`, when the file cannot be read,
 /// is malformed or truncated, declares sizes beyond limits.h or beyond the file's length, breaks a
 /// fraction rule (the message then names the cell), or is an unstructured grid off a lattice

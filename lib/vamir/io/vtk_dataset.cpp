@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "vamir/error.h"
 #include "vamir/limits.h"
@@ -156,6 +159,22 @@ std::string format_double(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
+}
+
+std::string file_bytes(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(
+        path + ": " +
+        (std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path + ": cannot read the file size (" + ec.message() + ")");
+  std::string bytes(size, '\0');
+  if (!in.read(bytes.data(), std::streamsize(size)))
+    throw InputError(path + ": reading the file failed (" + std::strerror(errno) + ")");
+  return bytes;
 }
 
 }  // namespace vamir::io::detail

@@ -180,11 +180,15 @@ void check_cells(const VtkCells& cells, const std::string& source) {
                      std::to_string(cells.connectivity.size()) + " point ids");
 }
 
-LatticeCells lattice_cells(const std::vector<VtkCells>& pieces, const std::string& source) {
-  LatticeSource names{{}, supported};
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-    names.part_names.push_back(pieces.size() == 1 ? source
-                                                  : source + " piece " + std::to_string(p));
+LatticeCells lattice_cells(const std::vector<VtkCells>& pieces, const std::string& source,
+                           const std::vector<std::string>& part_names) {
+  LatticeSource names{part_names, supported};
+  if (names.part_names.size() != pieces.size()) {
+    names.part_names.clear();
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+      names.part_names.push_back(pieces.size() == 1 ? source
+                                                    : source + " piece " + std::to_string(p));
+  }
   const int dimension = dimension_of(pieces, names.part_names);
   std::vector<std::vector<Box>> boxes(pieces.size());
   for (std::size_t p = 0; p < pieces.size(); ++p)
@@ -211,16 +215,21 @@ void to_grid_order(std::vector<VtkCellArray>& arrays, const std::vector<CellInde
   }
 }
 
-VtkCellData read_unstructured_xml(const XmlElement& root, const XmlArrays& x) {
+void read_unstructured_pieces(const XmlElement& root, const XmlArrays& x,
+                              std::vector<VtkCells>& pieces, std::vector<VtkCellArray>& arrays) {
   const XmlElement& grid = only_child(root, "UnstructuredGrid", x);
-  const auto pieces = grid.children_named("Piece");
-  if (pieces.empty()) x.fail("the UnstructuredGrid has no Piece");
+  const auto elements = grid.children_named("Piece");
+  if (elements.empty()) x.fail("the UnstructuredGrid has no Piece");
+  for (const XmlElement* piece : elements) {
+    pieces.push_back(read_piece(*piece, x, pieces.empty(), arrays));
+    check_cells(pieces.back(), x.source());
+  }
+}
+
+VtkCellData read_unstructured_xml(const XmlElement& root, const XmlArrays& x) {
   VtkCellData data;
   std::vector<VtkCells> cells;
-  for (std::size_t p = 0; p < pieces.size(); ++p) {
-    cells.push_back(read_piece(*pieces[p], x, p == 0, data.arrays));
-    check_cells(cells.back(), x.source());
-  }
+  read_unstructured_pieces(root, x, cells, data.arrays);
   LatticeCells lattice = lattice_cells(cells, x.source());
   to_grid_order(data.arrays, lattice.order);
   data.grid = std::move(lattice.grid);

@@ -9,6 +9,7 @@
 
 #include "vamir/error.h"
 #include "vamir/io/detail/base64.h"
+#include "vamir/io/detail/vtk_parallel.h"
 #include "vamir/io/detail/vtk_unstructured.h"
 #include "vamir/io/detail/xml.h"
 #include "vamir/io/detail/xml_arrays.h"
@@ -22,13 +23,19 @@ class XmlReader : public XmlArrays {
  public:
   using XmlArrays::XmlArrays;
 
-  VtkCellData read() {
+  /// `required`: empty, or the only type accepted (a piece of a parallel index).
+  VtkCellData read(std::string_view required = {}) {
     const XmlElement root = parse_xml(in_, source_);
     if (root.name != "VTKFile") fail("the root element is <" + root.name + ">, not <VTKFile>");
     const std::string type = attribute(root, "type");
+    if (!required.empty() && type != required)
+      fail("the file holds " + type + " where its index names a piece of " +
+           std::string(required));
+    if (is_parallel_type(type)) return read_vtk_parallel(root, source_);
     if (type != "ImageData" && type != "RectilinearGrid" && type != "UnstructuredGrid")
       fail("the file holds " + type +
-           "; vamir reads ImageData (.vti), RectilinearGrid (.vtr) or UnstructuredGrid (.vtu)");
+           "; vamir reads ImageData (.vti), RectilinearGrid (.vtr) or UnstructuredGrid (.vtu), "
+           "and their parallel indexes (.pvti, .pvtr, .pvtu)");
     read_settings(root);
     if (type == "UnstructuredGrid") return read_unstructured_xml(root, *this);
     const auto datasets = root.children_named(type);
@@ -286,6 +293,11 @@ bool is_vtk_xml(std::string_view bytes) {
 
 VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source) {
   return XmlReader(bytes, source).read();
+}
+
+VtkCellData read_vtk_xml_of_type(std::string_view bytes, const std::string& source,
+                                 std::string_view type) {
+  return XmlReader(bytes, source).read(type);
 }
 
 void write_vtk_xml(const VtkCellDataOut& data, XmlDataset dataset, XmlEncoding encoding,

@@ -80,4 +80,8 @@ std::optional<double> to_double(std::string_view text);
 /// Shortest text that reads back as the same double.
 std::string format_double(double value);
 
+/// The whole content of the regular file `path`.
+/// \throw InputError naming `path` when it is missing, not a regular file or unreadable.
+std::string file_bytes(const std::string& path);
+
 }  // namespace vamir::io::detail

@@ -39,11 +39,21 @@ struct LatticeCells {
 };
 
 /// Maps the cells of every piece onto one lattice. \pre check_cells passed for every piece.
-/// \throw InputError as described above, naming `source` (and the piece when there are several).
-LatticeCells lattice_cells(const std::vector<VtkCells>& pieces, const std::string& source);
+/// \throw InputError as described above, naming `source` (and the piece when there are several:
+/// part_names[p] when given, one per piece, else `source piece p`).
+LatticeCells lattice_cells(const std::vector<VtkCells>& pieces, const std::string& source,
+                           const std::vector<std::string>& part_names = {});
 
 /// Moves each array's tuples from file order to grid order: tuple c goes to order[c].
 void to_grid_order(std::vector<VtkCellArray>& arrays, const std::vector<CellIndex>& order);
+
+/// Appends the cells of every Piece of the <UnstructuredGrid> of a parsed .vtu to `pieces`
+/// (checked by check_cells) and their cell arrays to `arrays`: the first piece of all (pieces
+/// empty) sets the arrays, every later one must have the same names and components in the same
+/// order. `x` has read the file's settings.
+/// \throw InputError naming the file and what is malformed, missing or truncated.
+void read_unstructured_pieces(const XmlElement& root, const XmlArrays& x,
+                              std::vector<VtkCells>& pieces, std::vector<VtkCellArray>& arrays);
 
 /// The grid and cell arrays of the <UnstructuredGrid> of a parsed .vtu (every Piece: Points,
 /// Cells connectivity/offsets/types, CellData); `arrays` has read the file's settings.

@@ -1,6 +1,6 @@
 #pragma once
 // VTK XML files: ImageData (.vti), RectilinearGrid (.vtr) and, read only, UnstructuredGrid (.vtu,
-// vtk_unstructured.h) with cell data.
+// vtk_unstructured.h) with cell data, and the parallel indexes of all three (vtk_parallel.h).
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -19,6 +19,12 @@ bool is_vtk_xml(std::string_view bytes);
 /// ignored.
 /// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.
 VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source);
+
+/// As read_vtk_xml for a file that must hold a serial dataset of `type` (ImageData or
+/// RectilinearGrid): a piece of a parallel index.
+/// \throw InputError as read_vtk_xml, and when the file holds another type.
+VtkCellData read_vtk_xml_of_type(std::string_view bytes, const std::string& source,
+                                 std::string_view type);
 
 enum class XmlDataset { image_data, rectilinear_grid };
 enum class XmlEncoding { ascii, base64, raw_appended };
