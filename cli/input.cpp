@@ -59,7 +59,7 @@ void add_input_options(CLI::App* command, ReadOptions& options, TimeSeries times
       "--time",
       [&options, times, name](const std::string& text) {
         options.time = text;
-        if (times == TimeSeries::one_time && is_series(options))
+        if (times == TimeSeries::one_time && is_series({}, options))
           throw UsageError(name + " --time " + text +
                            ": only reconstruct takes a series of times (all, or T1,T2,...); " +
                            name + " reads one time, by name or value, or latest");

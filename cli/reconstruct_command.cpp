@@ -1,8 +1,9 @@
 // `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
 //  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
 //  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
-//  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`: the facade's reconstruct
-//  (api/reconstruct.h) and its output files, once or per time (series.h).
+//  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`, or `vamir reconstruct FILE1 FILE2 ... |
+//  SERIES.pvd -o OUT_{time}.vtp`: the facade's reconstruct (api/reconstruct.h) and its output
+//  files, once or per step (series.h).
 #include <chrono>
 #include <iomanip>
 #include <iostream>
@@ -25,7 +26,8 @@ namespace vamir::cli {
 namespace {
 
 struct ReconstructArguments {
-  std::string input;
+  std::vector<std::string> inputs;  ///< one input, or the steps of a series
+  std::string input;                ///< the one being reconstructed
   std::string strategy = "explicit";
   std::string output;
   std::string report;
@@ -109,13 +111,18 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
             << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
 }
 
-/// One reconstruction, or one per time of a series (series.h).
+/// One reconstruction, or one per step of a series (series.h).
 void run_reconstruct(const ReconstructArguments& args, const CLI::App& cmd) {
-  if (!is_series(args.input_options)) return reconstruct_one(args, cmd);
-  run_series(args.input, args.input_options, {"", args.output, args.report, args.trace},
-             [&](const SeriesStep& step) {
+  if (!is_series(args.inputs, args.input_options)) {
+    ReconstructArguments one = args;
+    one.input = args.inputs.front();
+    return reconstruct_one(one, cmd);
+  }
+  run_series(args.inputs, args.input_options, {"", args.output, args.report, args.trace},
+             [&](const SeriesInput& input, const SeriesStep& step) {
                ReconstructArguments one = args;
-               one.input_options.time = step.time;
+               one.input = input.path;
+               one.input_options = input.options;
                one.output = step.output, one.report = step.report, one.trace = step.trace;
                reconstruct_one(one, cmd);
              });
@@ -127,7 +134,11 @@ void add_reconstruct_command(CLI::App& app) {
   auto args = std::make_shared<ReconstructArguments>();
   CLI::App* cmd = app.add_subcommand(
       "reconstruct", "Reconstruct smooth, volume-accurate interfaces from a fraction file");
-  cmd->add_option("FILE", args->input, "Fraction file (.vtk, .vti, .vtr, .npy, .vdb)")->required();
+  cmd->add_option("FILE", args->inputs,
+                  "Fraction file (.vtk, .vti, .vtr, .vtu, their parallel .pv* indexes, .npy, .vdb) "
+                  "or OpenFOAM case; several files, or a .pvd collection, are a series "
+                  "(-o OUT_{time}.vtp)")
+      ->required();
   add_input_options(cmd, args->input_options, TimeSeries::series);
   cmd->add_option("--strategy", args->strategy,
                   "Evolution strategy (" + comma_list(default_registry().names()) + ")")

@@ -53,10 +53,6 @@ void write_collection(const std::string& path,
 
 }  // namespace
 
-bool is_series(const ReadOptions& options) {
-  return options.time && (*options.time == "all" || options.time->find(',') != std::string::npos);
-}
-
 std::string collection_path(const std::string& output_pattern) {
   std::filesystem::path path(output_pattern);
   std::string stem = path.stem().string();
@@ -71,19 +67,26 @@ std::string collection_path(const std::string& output_pattern) {
   return (path.parent_path() / (stem + ".pvd")).string();
 }
 
-void run_series(const std::string& input, const ReadOptions& options, const SeriesStep& patterns,
-                FunctionRef<void(const SeriesStep&)> step) {
+void run_series(const std::vector<std::string>& inputs, const ReadOptions& options,
+                const SeriesStep& patterns,
+                FunctionRef<void(const SeriesInput&, const SeriesStep&)> step) {
   check_pattern("-o", patterns.output);
   check_pattern("--report", patterns.report);
   check_pattern("--trace", patterns.trace);
   const std::string collection = collection_path(patterns.output);
+  std::error_code ec;
+  for (const std::string& input : inputs)
+    if (std::filesystem::equivalent(input, collection, ec))
+      throw UsageError("-o " + patterns.output + ": its collection " + collection +
+                       " is the input " + input + "; name the outputs otherwise");
   std::vector<std::pair<std::string, std::string>> finished;
-  for (const std::string& time : input_times(input, *options.time)) {
+  for (const SeriesInput& input : series_inputs(inputs, options)) {
+    const std::string& time = input.time;
     const SeriesStep one{time, with_time(patterns.output, time),
                          patterns.report.empty() ? "" : with_time(patterns.report, time),
                          patterns.trace.empty() ? "" : with_time(patterns.trace, time)};
     try {
-      step(one);
+      step(input, one);
     } catch (const InputError& e) {
       throw InputError("time " + time + ": " + e.what());
     }

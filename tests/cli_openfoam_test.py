@@ -324,6 +324,64 @@ class Series(Temp):
         self.assertIn("{time}", r.stderr)
         self.assertEqual(run("reconstruct", VTU, "--time", "all", "-o", self.path("v_{time}.vtp")).returncode, 2)
 
+    def pvd_times(self, path):
+        """The times of a .pvd, each of its files opened with VTK's reader (Debian's VTK has no
+        collection reader: ParaView's vtkPVDReader reads the same elements)."""
+        return [t for t, _ in self.collection(path)]
+
+    def test_several_files_and_a_collection_are_series(self):
+        files = []
+        for t in ("0", "0.025", "0.05"):
+            files.append(self.path(f"dam_{t}.vti"))
+            self.assertEqual(run("convert", CASE, "--time", t, "-o", files[-1]).returncode, 0)
+        singles = [self.reconstruct(f, f"single_{i}.vtp") for i, f in enumerate(files)]
+        # Several files: steps 0, 1, 2.
+        r = run("reconstruct", *files, "-o", self.path("list_{time}.vtp"), "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        steps = self.collection(self.path("list.pvd"))
+        self.assertEqual([t for t, _ in steps], [0, 1, 2])
+        # A collection of them (files relative to it, its own times).
+        with open(self.path("input.pvd"), "w") as f:
+            f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                    "  <Collection>\n" + "".join(
+                        f'    <DataSet timestep="{t}" file="{os.path.basename(p)}"/>\n'
+                        for t, p in zip(("0", "0.025", "0.05"), files)) + "  </Collection>\n</VTKFile>\n")
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/dam_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 2, r.stderr)  # the output folder does not exist
+        os.mkdir(self.path("out"))
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/dam_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(self.pvd_times(self.path("out/dam.pvd")), [0.0, 0.025, 0.05])
+        self.assertEqual(self.pvd_times(self.path("list.pvd")), [0.0, 1.0, 2.0])
+        for i, t in enumerate(("0", "0.025", "0.05")):
+            for series in (self.path(f"list_{i}.vtp"), self.path(f"out/dam_{t}.vtp")):
+                with open(series, "rb") as a, open(singles[i], "rb") as b:
+                    self.assertEqual(a.read(), b.read(), series)
+        # Usage errors: a collection would overwrite its input; a time series with several
+        # inputs; a collection among several inputs; no {time}.
+        for args in ((self.path("input.pvd"), "-o", self.path("input_{time}.vtp")),
+                     (*files, "--time", "all", "-o", self.path("x_{time}.vtp")),
+                     (files[0], self.path("input.pvd"), "-o", self.path("y_{time}.vtp")),
+                     (*files, "-o", self.path("flat.vtp"))):
+            r = run("reconstruct", *args)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertEqual(len(r.stderr.strip().split("\n")), 1, r.stderr)
+        # A collection naming a missing file: the step is named by its time, the collection lists
+        # the steps before it.
+        os.remove(files[2])
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/again_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(len(r.stderr.strip().split("\n")), 1, r.stderr)
+        self.assertIn("time 0.05: " + files[2], r.stderr)
+        self.assertEqual(self.pvd_times(self.path("out/again.pvd")), [0.0, 0.025])
+        # Another command given a collection: one line saying reconstruct reads it.
+        r = run("info", self.path("input.pvd"))
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("vamir reconstruct reads it as a series", r.stderr)
+
     def test_only_reconstruct_takes_a_series(self):
         mesh = self.reconstruct(CASE, "dam.vtp")
         commands = {"info": [], "score": [mesh], "seed": ["-o", self.path("s.vtp")], "compare": [],

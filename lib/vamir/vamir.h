@@ -10,6 +10,7 @@
 #include "vamir/api/reconstruct.h"
 #include "vamir/api/registry.h"
 #include "vamir/api/result_files.h"
+#include "vamir/api/series_inputs.h"
 #include "vamir/cases/cases.h"
 #include "vamir/error.h"
 #include "vamir/meshio/reconstruction_io.h"

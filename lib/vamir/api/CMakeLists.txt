@@ -6,6 +6,7 @@ add_library(vamir_api STATIC
   problem_files.cpp
   result_files.cpp
   reconstruct.cpp
+  series_inputs.cpp
   registry.cpp
 )
 target_link_libraries(vamir_api PUBLIC

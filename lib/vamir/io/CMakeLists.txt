@@ -1,6 +1,7 @@
 # Fraction files: VTK legacy and XML, NumPy.
 add_library(vamir_io STATIC
   base64.cpp
+  collection.cpp
   fraction_io.cpp
   npy_io.cpp
   vtk_dataset.cpp

@@ -32,6 +32,9 @@ class XmlReader : public XmlArrays {
       fail("the file holds " + type + " where its index names a piece of " +
            std::string(required));
     if (is_parallel_type(type)) return read_vtk_parallel(root, source_);
+    if (type == "Collection")
+      fail("the file is a ParaView collection of time steps (.pvd); vamir reconstruct reads it "
+           "as a series (-o OUT_{time}.vtp)");
     if (type != "ImageData" && type != "RectilinearGrid" && type != "UnstructuredGrid")
       fail("the file holds " + type +
            "; vamir reads ImageData (.vti), RectilinearGrid (.vtr) or UnstructuredGrid (.vtu), "
