@@ -79,6 +79,11 @@ add_test(NAME vtk_readback_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback_test.py $<TARGET_FILE:fraction_io_roundtrip_tool>)
 set_tests_properties(vtk_readback_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
+# VTK's parallel indexes (.pvti, .pvtr, .pvtu) written by VTK's parallel writers, read by vamir.
+add_test(NAME vtk_parallel_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_parallel_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(vtk_parallel_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
+
 # Reconstruction files read back by VTK itself, and VTK's polydata read by vamir, in Debian's Python.
 add_executable(reconstruction_io_tool reconstruction_io_tool.cpp)
 target_link_libraries(reconstruction_io_tool PRIVATE vamir_meshio nlohmann_json::nlohmann_json)
@@ -103,6 +108,12 @@ if(TARGET vamir_python)
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(python_test PROPERTIES LABELS e2e TIMEOUT 900
     ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>;VAMIR_CLI=$<TARGET_FILE:vamir>")
+  # Every script of examples/python run as a user runs it, and its outputs checked.
+  add_test(NAME python_examples_test
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_examples_test.py
+      ${PROJECT_SOURCE_DIR}/examples/python)
+  set_tests_properties(python_examples_test PROPERTIES LABELS e2e TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:vamir_python>")
 endif()
 
 # Solver output: the tolerance of validation, the noise floor, and the corpus of solver runs.

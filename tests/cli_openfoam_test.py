@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+import xml.etree.ElementTree as ElementTree
 
 import numpy
 import vtk
@@ -24,6 +25,8 @@ CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "openfoam", "ca
 CASE = os.path.join(CASES, "damBreak2d")
 DECOMPOSED = os.path.join(CASES, "damBreak2d_decomposed")
 VTU = os.path.join(CASE, "VTK", "damBreak2d_0", "internal.vtu")  # foamToVTK of time 0.05
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DATA_CASE = os.path.join(SOURCE, "data", "openfoam", "damBreak")
 
 
 def run(*args):
@@ -296,7 +299,6 @@ class Encodings(Temp):
 class Series(Temp):
     def collection(self, path):
         """(time, file) of each DataSet of a .pvd, each file opened with VTK's reader."""
-        import xml.etree.ElementTree as ElementTree
         root = ElementTree.parse(path).getroot()
         self.assertEqual(root.get("type"), "Collection")
         steps = []
@@ -322,6 +324,79 @@ class Series(Temp):
         self.assertIn("{time}", r.stderr)
         self.assertEqual(run("reconstruct", VTU, "--time", "all", "-o", self.path("v_{time}.vtp")).returncode, 2)
 
+    def pvd_times(self, path):
+        """The times of a .pvd, each of its files opened with VTK's reader (Debian's VTK has no
+        collection reader: ParaView's vtkPVDReader reads the same elements)."""
+        return [t for t, _ in self.collection(path)]
+
+    def test_several_files_and_a_collection_are_series(self):
+        files = []
+        for t in ("0", "0.025", "0.05"):
+            files.append(self.path(f"dam_{t}.vti"))
+            self.assertEqual(run("convert", CASE, "--time", t, "-o", files[-1]).returncode, 0)
+        singles = [self.reconstruct(f, f"single_{i}.vtp") for i, f in enumerate(files)]
+        # Several files: steps 0, 1, 2.
+        r = run("reconstruct", *files, "-o", self.path("list_{time}.vtp"), "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        steps = self.collection(self.path("list.pvd"))
+        self.assertEqual([t for t, _ in steps], [0, 1, 2])
+        # A collection of them (files relative to it, its own times).
+        with open(self.path("input.pvd"), "w") as f:
+            f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                    "  <Collection>\n" + "".join(
+                        f'    <DataSet timestep="{t}" file="{os.path.basename(p)}"/>\n'
+                        for t, p in zip(("0", "0.025", "0.05"), files)) + "  </Collection>\n</VTKFile>\n")
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/dam_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 2, r.stderr)  # the output folder does not exist
+        os.mkdir(self.path("out"))
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/dam_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(self.pvd_times(self.path("out/dam.pvd")), [0.0, 0.025, 0.05])
+        self.assertEqual(self.pvd_times(self.path("list.pvd")), [0.0, 1.0, 2.0])
+        for i, t in enumerate(("0", "0.025", "0.05")):
+            for series in (self.path(f"list_{i}.vtp"), self.path(f"out/dam_{t}.vtp")):
+                with open(series, "rb") as a, open(singles[i], "rb") as b:
+                    self.assertEqual(a.read(), b.read(), series)
+        # Usage errors: a collection would overwrite its input; a time series with several
+        # inputs; a collection among several inputs; no {time}.
+        for args in ((self.path("input.pvd"), "-o", self.path("input_{time}.vtp")),
+                     (*files, "--time", "all", "-o", self.path("x_{time}.vtp")),
+                     (files[0], self.path("input.pvd"), "-o", self.path("y_{time}.vtp")),
+                     (*files, "-o", self.path("flat.vtp"))):
+            r = run("reconstruct", *args)
+            self.assertEqual(r.returncode, 2, (args, r.stderr))
+            self.assertEqual(len(r.stderr.strip().split("\n")), 1, r.stderr)
+        # A collection naming a missing file: the step is named by its time, the collection lists
+        # the steps before it.
+        os.remove(files[2])
+        r = run("reconstruct", self.path("input.pvd"), "-o", self.path("out/again_{time}.vtp"),
+                "--max-sweeps", 30)
+        self.assertEqual(r.returncode, 1)
+        self.assertEqual(len(r.stderr.strip().split("\n")), 1, r.stderr)
+        self.assertIn("time 0.05: " + files[2], r.stderr)
+        self.assertEqual(self.pvd_times(self.path("out/again.pvd")), [0.0, 0.025])
+        # Another command given a collection: one line saying reconstruct reads it.
+        r = run("info", self.path("input.pvd"))
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("vamir reconstruct reads it as a series", r.stderr)
+
+    def test_only_reconstruct_takes_a_series(self):
+        mesh = self.reconstruct(CASE, "dam.vtp")
+        commands = {"info": [], "score": [mesh], "seed": ["-o", self.path("s.vtp")], "compare": [],
+                    "render": ["-o", self.path("r.png")], "convert": ["-o", self.path("c.vtr")]}
+        for command, rest in commands.items():
+            for times in ("all", "0,0.05"):
+                r = run(command, CASE, "--time", times, *rest)
+                self.assertEqual(r.returncode, 2, (command, times, r.stderr))
+                self.assertEqual(r.stdout, "")
+                lines = r.stderr.strip().split("\n")
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertIn(f"{command} --time {times}: only reconstruct takes a series", lines[0])
+            self.assertEqual(run(command, CASE, "--time", "0.025", *rest).returncode, 0, command)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["c.vtr", "dam.vtp", "r.png", "s.vtp"])
+
     def test_a_failed_step_names_its_time_and_ends_the_collection(self):
         copy = self.path("case")
         shutil.copytree(CASE, copy, ignore=shutil.ignore_patterns("VTK"))
@@ -337,6 +412,38 @@ class Series(Temp):
         self.assertTrue(r.stderr.startswith("vamir: error: time 0.05: " + alpha), r.stderr)
         self.assertEqual([t for t, _ in self.collection(self.path("dam.pvd"))], [0.0, 0.025])
         self.assertFalse(os.path.exists(self.path("dam_0.05.vtp")))
+
+
+class BundledCase(Temp):
+    """data/openfoam/damBreak, the case the README's OpenFOAM section runs."""
+
+    def test_the_readme_commands_work(self):
+        with open(os.path.join(SOURCE, "README.md")) as f:
+            commands = [line.split()[1:] for line in f
+                        if line.startswith("    vamir ") and "data/openfoam/damBreak" in line]
+        self.assertGreaterEqual(len(commands), 3)
+        for args in commands:
+            args = [DATA_CASE if a == "data/openfoam/damBreak" else a for a in args]
+            r = subprocess.run([VAMIR, *args], capture_output=True, text=True, cwd=self.dir)
+            self.assertEqual(r.returncode, 0, (args, r.stderr))
+        self.assertGreater(len(read_mesh(self.path("dam.vtp"))[0]), 0)
+        root = ElementTree.parse(self.path("dam.pvd")).getroot()
+        times = [float(d.get("timestep")) for d in root.find("Collection").findall("DataSet")]
+        self.assertEqual(times, [0.0, 0.05, 0.1, 0.15, 0.2])
+
+    def test_its_vtu_is_its_latest_time(self):
+        case, vtu = self.path("case.vtr"), self.path("vtu.vtr")
+        self.assertEqual(run("convert", DATA_CASE, "-o", case).returncode, 0)
+        vtu_file = os.path.join(DATA_CASE, "VTK", "damBreak_0", "internal.vtu")
+        self.assertEqual(run("convert", vtu_file, "-o", vtu).returncode, 0)
+        (case_nodes, case_arrays), (vtu_nodes, vtu_arrays) = read_vtr(case), read_vtr(vtu)
+        for a, b in zip(case_nodes, vtu_nodes):
+            numpy.testing.assert_allclose(a, b, rtol=0, atol=1e-7)  # Float32 points
+        self.assertEqual(len(case_nodes[0]), 33)
+        water = case_arrays["vf_water"]
+        self.assertGreater(numpy.count_nonzero((water > 0) & (water < 1)), 50)
+        # The .vtu's Float32 alpha against the case's ASCII digits (6 significant).
+        numpy.testing.assert_allclose(vtu_arrays["vf_water"], water, rtol=0, atol=1e-6)
 
 
 class BadCases(Temp):
