@@ -86,7 +86,15 @@ class Seed:
     def statistics(self) -> dict[str, int]: ...
     def mesh(self) -> Reconstruction: ...
 
-def seed(problem: Problem, *, D: int = 5, seed: int = 1, max_sweeps: int = 64) -> Seed: ...
+def seed(
+    problem: Problem,
+    *,
+    D: int = 5,
+    seed: int = 1,
+    max_sweeps: int = 64,
+    noise_floor: float = 0.0,
+    bridge_islands: bool = False,
+) -> Seed: ...
 def strategies() -> list[str]: ...
 def reconstruct(
     problem: Problem,
@@ -99,6 +107,8 @@ def reconstruct(
     tau: Optional[float] = None,
     max_sweeps: Optional[int] = None,
     tolerance: Optional[float] = None,
+    noise_floor: float = 0.0,
+    bridge_islands: bool = False,
     save_levelsets: str = "",
     progress: Optional[Callable[[int, float], Any]] = None,
 ) -> Reconstruction: ...
@@ -113,6 +123,8 @@ def compare(
     tau: Optional[float] = None,
     max_sweeps: Optional[int] = None,
     tolerance: Optional[float] = None,
+    noise_floor: float = 0.0,
+    bridge_islands: bool = False,
 ) -> list[dict[str, Any]]: ...
 
 class AnnealingSchedule:

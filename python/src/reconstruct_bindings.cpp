@@ -23,8 +23,15 @@ struct RunArguments {
   std::uint64_t seed = SeedOptions{}.random_seed;
   std::optional<double> alpha, beta, tau, tolerance;
   std::optional<int> max_sweeps;
+  double noise_floor = SeedOptions{}.noise_floor;
+  bool bridge_islands = SeedOptions{}.bridge_islands;
 
-  SeedOptions seed_options() const { return {.subdivisions = D, .random_seed = seed}; }
+  SeedOptions seed_options() const {
+    return {.subdivisions = D,
+            .random_seed = seed,
+            .noise_floor = noise_floor,
+            .bridge_islands = bridge_islands};
+  }
   EvolutionParameters parameters() const {
     return {.alpha = alpha,
             .beta = beta,
@@ -54,12 +61,17 @@ py::dict parameter_dict(const ParameterList& parameters) {
   return d;
 }
 
-SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_sweeps) {
+SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_sweeps,
+                     double noise_floor, bool bridge_islands) {
   SeedObject object;
   object.random_seed = seed;
   py::gil_scoped_release release;
   object.seed =
-      vamir::seed(problem, {.subdivisions = D, .random_seed = seed, .max_sweeps = max_sweeps});
+      vamir::seed(problem, {.subdivisions = D,
+                            .random_seed = seed,
+                            .max_sweeps = max_sweeps,
+                            .noise_floor = noise_floor,
+                            .bridge_islands = bridge_islands});
   return object;
 }
 
@@ -127,6 +139,28 @@ py::dict reconstruct_report(const Problem& problem, const ReconstructResult& res
   report["seed_mean_normal_angle"] = result.seed_mean_normal_angle;
   report["seed"] = seed_statistics(result.subdivisions, result.seed_statistics);
   report["parameters"] = parameter_dict(result.parameters);
+  // The noise floor's part of the report, as `vamir reconstruct --report` (cli/report.cpp).
+  py::dict cleaned;
+  cleaned["e_mixed"] = result.cleaned_score.e_mixed;
+  cleaned["e_max"] = result.cleaned_score.e_max;
+  cleaned["e_all"] = result.cleaned_score.e_all;
+  cleaned["mixed_cells"] = result.cleaned_score.mixed_cells;
+  report["cleaned"] = cleaned;
+  const NoiseFloorReport& floor = result.noise_floor;
+  py::dict haze;
+  haze["noise_floor"] = floor.noise_floor;
+  haze["cleaned_cells"] = floor.cleaned_cells;
+  haze["mixed_made_pure"] = floor.mixed_made_pure;
+  haze["largest_set_aside"] = floor.largest_set_aside;
+  py::list set_aside;
+  for (std::size_t m = 0; m < floor.set_aside.size(); ++m) {
+    py::dict entry;
+    entry["name"] = m < problem.materials.size() ? problem.materials[m] : std::to_string(m);
+    entry["volume"] = floor.set_aside[m];
+    set_aside.append(entry);
+  }
+  haze["set_aside"] = set_aside;
+  report["noise_floor"] = haze;
   py::dict seconds;
   seconds["seed"] = result.seconds.seed;
   seconds["evolve"] = result.seconds.evolve;
@@ -158,9 +192,14 @@ every mixed cell, the start of both evolutions. Made by vamir.seed.)doc")
 
   m.def("seed", &make_seed, py::arg("problem"), py::kw_only(),
         py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
-        py::arg("max_sweeps") = SeedOptions{}.max_sweeps, R"doc(
+        py::arg("max_sweeps") = SeedOptions{}.max_sweeps,
+        py::arg("noise_floor") = SeedOptions{}.noise_floor,
+        py::arg("bridge_islands") = SeedOptions{}.bridge_islands, R"doc(
 Runs the topology pipeline: D subcells per cell axis (1 to 64; the paper's D = 5), seed the
-quenched Potts model's random seed, max_sweeps its cap on sweeps.)doc");
+quenched Potts model's random seed, max_sweeps its cap on sweeps, noise_floor the fraction below
+which solver haze gets no subcells (0 keeps every fraction), bridge_islands whether islands of
+spray and films thinner than a cell are joined to their material (as the CLI's --noise-floor and
+--bridge-islands).)doc");
 
   m.def(
       "strategies", [] { return default_registry().names(); },
@@ -170,19 +209,22 @@ quenched Potts model's random seed, max_sweeps its cap on sweeps.)doc");
       "reconstruct",
       [](std::shared_ptr<Problem> problem, const std::string& strategy, int D, std::uint64_t seed,
          std::optional<double> alpha, std::optional<double> beta, std::optional<double> tau,
-         std::optional<int> max_sweeps, std::optional<double> tolerance,
-         const std::string& save_levelsets, py::object progress) {
+         std::optional<int> max_sweeps, std::optional<double> tolerance, double noise_floor,
+         bool bridge_islands, const std::string& save_levelsets, py::object progress) {
         if (!save_levelsets.empty() && strategy != "levelset")
           throw UsageError("save_levelsets needs strategy='levelset'");
-        return run_reconstruct(std::move(problem), strategy,
-                               {D, seed, alpha, beta, tau, tolerance, max_sweeps}, save_levelsets,
-                               std::move(progress));
+        return run_reconstruct(
+            std::move(problem), strategy,
+            {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor, bridge_islands},
+            save_levelsets, std::move(progress));
       },
       py::arg("problem"), py::arg("strategy") = "explicit", py::kw_only(),
       py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
       py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
       py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
-      py::arg("save_levelsets") = "", py::arg("progress") = py::none(), R"doc(
+      py::arg("noise_floor") = SeedOptions{}.noise_floor,
+      py::arg("bridge_islands") = SeedOptions{}.bridge_islands, py::arg("save_levelsets") = "",
+      py::arg("progress") = py::none(), R"doc(
 Seeds `problem`, evolves the Seed with the named strategy and scores the result, as
 `vamir reconstruct`; returns a vamir.Reconstruction whose `report` is the CLI's report.
 
@@ -190,6 +232,8 @@ strategy: one of vamir.strategies() (explicit, levelset, plic, isosurface, ...).
 D: subcells per cell axis (the paper's 5); seed: every random choice's seed (1).
 alpha, beta, tau, max_sweeps, tolerance: the strategy's weights, subdivision threshold, cap on
 sweeps and stopping error (fraction units); None: the strategy's own defaults.
+noise_floor, bridge_islands: as vamir.seed; with a floor, the report's `cleaned` and
+`noise_floor` give the score against the cleaned fractions and what was set aside.
 save_levelsets: levelset only, write the final level sets there (.vdb).
 progress: called as progress(sweep, error) after every sweep with the strategy's own estimate;
 an exception it raises stops the run. The GIL is released during the run; Ctrl-C raises
@@ -201,14 +245,17 @@ Raises ValueError on an unknown strategy or a rejected parameter.)doc");
       [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies,
          int D, std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
          std::optional<double> tau, std::optional<int> max_sweeps,
-         std::optional<double> tolerance) {
-        return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
-                           {D, seed, alpha, beta, tau, tolerance, max_sweeps});
+         std::optional<double> tolerance, double noise_floor, bool bridge_islands) {
+        return run_compare(
+            std::move(problem), strategies.value_or(std::vector<std::string>{}),
+            {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor, bridge_islands});
       },
       py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
       py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
       py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
-      py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(), R"doc(
+      py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
+      py::arg("noise_floor") = SeedOptions{}.noise_floor,
+      py::arg("bridge_islands") = SeedOptions{}.bridge_islands, R"doc(
 Runs each strategy (None: all, in registration order) from one Seed and scores each output with
 the metric, as `vamir compare --json`: one dict per strategy with the score's keys, name,
 mean_normal_angle (radians), interface_mismatch, seconds, iterations, parameters, each

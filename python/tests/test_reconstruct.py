@@ -1,6 +1,9 @@
 """vamir.reconstruct against the CLI on spheres 32^3: the same mesh bit for bit and the same
 report; the metric's per-cell volumes; options, progress and comparison."""
 import filecmp
+import json
+import os
+import subprocess
 import time
 
 import numpy as np
@@ -143,3 +146,27 @@ def test_truncated_mesh_file_names_the_file(spheres32, tmp_path):
     path.write_bytes(data[: len(data) * 2 // 3])
     with pytest.raises(ValueError, match="cut.vtp"):
         vamir.read_reconstruction(str(path))
+
+
+def test_noise_floor_and_bridges_as_the_cli(cli, tmp_path):
+    """The CLI's --noise-floor and --bridge-islands as keywords: the same mesh and report."""
+    corpus = os.path.join(os.path.dirname(__file__), "..", "..", "data", "corpus")
+    fractions = os.path.join(corpus, "dambreak-N96-t0.4.vti")
+    mesh_path, report_path = str(tmp_path / "cli.vtp"), str(tmp_path / "cli.json")
+    subprocess.run([cli, "reconstruct", fractions, "-o", mesh_path, "--report", report_path,
+                    "--noise-floor", "1e-3", "--bridge-islands"], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(report_path) as f:
+        theirs = json.load(f)
+    mine = vamir.reconstruct(vamir.read(fractions), noise_floor=1e-3, bridge_islands=True)
+    cli_mesh = vamir.read_reconstruction(mesh_path)
+    for name in ["points", "faces", "front", "back"]:
+        assert getattr(mine, name).tobytes() == getattr(cli_mesh, name).tobytes(), name
+    for key in SCORE_KEYS + ["cleaned", "noise_floor", "seed"]:
+        assert mine.report[key] == theirs[key], key
+    assert mine.report["noise_floor"]["cleaned_cells"] > 0
+    assert mine.report["seed"]["bridged_islands"] > 0
+    seeded = vamir.seed(vamir.read(fractions), noise_floor=1e-3, bridge_islands=True)
+    assert seeded.statistics == mine.report["seed"]
+    with pytest.raises(ValueError, match="noise floor"):
+        vamir.reconstruct(vamir.read(fractions), noise_floor=0.7)
