@@ -8,8 +8,9 @@
 //           domain-boundary lines smooth within themselves);
 //   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p, h_c its widths along the axes and *
 //           the product per axis, eps the reconstructed minus the given fraction of A in c, n_A
-//           the mean of the unit normals of p's faces carrying A, each oriented into A. The paper
-//           calls the force "the oriented average of the normals"; the widths put it in world
+//           the mean of the unit normals of p's faces carrying A, each oriented into A, divided
+//           by its length (at least min_normal_length, below). The paper calls the force "the
+//           oriented average of the normals"; the widths put it in world
 //           units so that beta = 1 moves a sheet crossing the cell normal to an axis by the
 //           distance that removes its error in one sweep. On cubic cells this is h n_A; on flat
 //           cells a single size (volume^(1/3)) moved sheets too little along the thin axis and
@@ -134,6 +135,12 @@ struct ActiveInterfaceOptions {
   /// cell error 4.8% -> 1.8%). Smaller fractions may go: on voronoi, holding every corner clip
   /// blocked the junctions (largest cell error 4.8% -> 5.1%).
   double keep_material_above = 0.012;
+  /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
+  /// but by no less than this: the mean is short at tips, creases and junctions, where the
+  /// unnormalized mean weakened the volume force (four-phase damBreak 96^2 at t = 0.5 s: largest
+  /// cell error 3.3% -> 2.8%; voronoi E 0.0447% -> 0.0304%), and near 0 on folds, where a full
+  /// unit normal made voronoi's junction cells worse (largest error 4.8% -> 6.0% with no bound).
+  double min_normal_length = 0.25;
   double min_face_size = 1e-3;  ///< cell widths (2D length) or cell widths squared (3D area)
   double min_quality = 0.05;    ///< 3D triangle quality 4 sqrt(3) area / sum of squared edges
 };

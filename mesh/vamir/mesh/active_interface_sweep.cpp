@@ -39,7 +39,7 @@ Vec3 ActiveInterfaceState::internal_force(std::uint32_t v) const {
   return d * (1.0 / double(ring.size())) - mesh.points[v];
 }
 
-// F_ext(A) = eps(c, A) (mean unit normal into A) with each component scaled by c's width along
+// F_ext(A) = eps(c, A) (mean unit normal into A, made unit) with each component scaled by c's width along
 // its axis, world units (see active_interface.h).
 Vec3 ActiveInterfaceState::external_force(std::uint32_t v, MaterialId material, CellIndex c) const {
   Vec3 n;
@@ -51,8 +51,13 @@ Vec3 ActiveInterfaceState::external_force(std::uint32_t v, MaterialId material, 
     if (face.back == material) n -= unit_normal(face), ++count;
   }
   if (count == 0) return {};
+  // The paper's n_A is a unit normal. The mean of the faces' unit normals is shorter where they
+  // meet at an angle (a tip, a crease, a junction), which weakened the volume force just where
+  // a thin feature needs it; dividing by the mean's length restores it, at most by a factor of
+  // 1 / min_normal_length where the faces nearly cancel (a fold).
+  const double length = std::max(norm(n) / double(count), options.min_normal_length);
   const CellCoord cell = grid.coord(c);
-  const double scale = fraction_error(c, material) / double(count);
+  const double scale = fraction_error(c, material) / (double(count) * length);
   Vec3 force;
   for (int a = 0; a < grid.dimension; ++a) force[a] = n[a] * grid.width(a, cell[a]) * scale;
   return force;
