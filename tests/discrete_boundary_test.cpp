@@ -224,10 +224,7 @@ TEST(Slivers, IsolatedCornerSliverIsDropped) {
   std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
   cells[6] = {{1, 1.0}};                // (0, 2): pure 1, a corner neighbour only
   cells[4] = {{0, 0.998}, {1, 0.002}};  // the centre: a sliver of 1
-  Problem p;
-  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
-  p.materials = {"a", "b"};
-  p.fractions = Fractions::from_cells(cells);
+  const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
   const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_EQ(r.dropped_slivers, 1);
@@ -243,10 +240,7 @@ TEST(Slivers, ASliverAboveTheDropLimitIsKept) {
   std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
   cells[6] = {{1, 1.0}};
   cells[4] = {{0, 0.97}, {1, 0.03}};
-  Problem p;
-  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
-  p.materials = {"a", "b"};
-  p.fractions = Fractions::from_cells(cells);
+  const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
   const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_GT(0.03, DiscreteBoundaryOptions{}.sliver_drop_limit);
@@ -259,10 +253,7 @@ TEST(Slivers, SliverTouchingItsMaterialIsKept) {
   std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
   cells[3] = {{1, 1.0}};  // (0, 1): pure 1 across the centre cell's left face
   cells[4] = {{0, 0.998}, {1, 0.002}};
-  Problem p;
-  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
-  p.materials = {"a", "b"};
-  p.fractions = Fractions::from_cells(cells);
+  const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
   const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_EQ(r.dropped_slivers, 0);
@@ -276,10 +267,7 @@ TEST(Slivers, AFeatureOfItsOwnIsKept) {
   // A tiny bubble found in no cell around keeps its one subcell.
   std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
   cells[4] = {{0, 0.999}, {1, 0.001}};
-  Problem p;
-  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
-  p.materials = {"a", "b"};
-  p.fractions = Fractions::from_cells(cells);
+  const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
   const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_EQ(r.dropped_slivers, 0);

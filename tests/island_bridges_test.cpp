@@ -17,11 +17,7 @@ Problem row_of_mixed_cells() {
   cells[3] = {{1, 1.0}};
   cells[4] = {{0, 0.8}, {1, 0.2}};
   cells[5] = {{0, 0.88}, {1, 0.12}};
-  Problem p;
-  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
-  p.materials = {"a", "b"};
-  p.fractions = Fractions::from_cells(cells);
-  return p;
+  return three_by_three(cells);
 }
 
 Seed labelled(const Problem& p) {

@@ -42,6 +42,16 @@ inline Problem sampled_problem(int dimension, int n, int materials,
 }
 
 /// A Seed whose mixed cells are all left to the discretized boundary method, subcells unset.
+/// A 2D problem of 3 x 3 unit cells with materials "a" (0) and "b" (1), cells in index order
+/// (x fastest).
+inline Problem three_by_three(const std::vector<std::vector<MaterialFraction>>& cells) {
+  Problem p;
+  p.grid = make_uniform_grid(2, {3, 3, 1}, {0, 0, 0}, {1, 1, 1});
+  p.materials = {"a", "b"};
+  p.fractions = Fractions::from_cells(cells);
+  return p;
+}
+
 inline Seed all_discrete_seed(const Problem& problem, int subdivisions) {
   Seed s;
   s.grid = problem.grid;
