@@ -36,8 +36,8 @@ struct IslandBridges {
 /// order: deterministic) to a subcell of its material outside it, relabelled to the material, and
 /// merges with what it reached; it goes on from the merged piece until that is anchored or no
 /// path within the longest bridge exists. A path never takes the last subcell of a material from
-/// a cell. Since every bridge joins two different pieces, bridges close no loops around other
-/// materials.
+/// a cell. Every bridge joins two different pieces, so bridges close no loop of their material
+/// (a path can still cut a thin region of another material in two).
 /// \pre every cell that is not discrete is final.
 IslandBridges bridge_islands(const Problem& problem, Seed& seed,
                              const IslandBridgeOptions& options = {});

@@ -22,15 +22,15 @@ struct SeedOptions {
   /// Fractions below this are solver haze (noise_floor.h: remove_haze): the material gets no
   /// subcells in that cell and grows no speck region there. 0 keeps every fraction (exact data:
   /// the analytic cases' tiny corner clips are real). 1e-3 is the top of interFoam's MULES haze:
-  /// on the corpus's damBreak 96^2 at t = 0.8 s it takes the water region from 931 pieces to 226
-  /// and costs E (as given) 0.002%; the fractions set aside add at most 0.011% to E on any
+  /// on the corpus's damBreak 96^2 at t = 0.8 s it takes the water region from 970 pieces to 273
+  /// and costs E (as given) 0.003%; the fractions set aside add at most 0.011% to E on any
   /// corpus file (data/corpus/RESULTS.md). The default stays 0 until the analytic cases' tables
   /// are measured with a floor (at 1e-3 letter-a and heightfield get slightly worse); give
   /// --noise-floor 1e-3 for solver output.
   double noise_floor = 0;
   /// Join the islands the discretized boundary method leaves (spray, films and filaments
   /// thinner than a cell) to their material by one-subcell bridges (island_bridges.h): far
-  /// fewer pieces (damBreak 96^2 at t = 0.6 s, floor 1e-3: water 173 -> 10), but the evolution
+  /// fewer pieces (damBreak 96^2 at t = 0.6 s, floor 1e-3: water 118 -> 10), but the evolution
   /// cannot hold a bridge's cells at their volumes (E 0.012% -> 0.068%). Off by default.
   bool bridge_islands = false;
 };

@@ -132,7 +132,7 @@ struct ActiveInterfaceOptions {
   /// (apply_keeping_materials): the volume force acts only where an interface lies, so a cell
   /// the interface has left keeps its error for good. Solver output's films and slivers of 1-5%
   /// of a cell were lost that way in the smoothing sweeps (damBreak 96^2 at t = 0.8 s: largest
-  /// cell error 4.8% -> 1.8%). Smaller fractions may go: on voronoi, holding every corner clip
+  /// cell error 4.8% -> 1.9%). Smaller fractions may go: on voronoi, holding every corner clip
   /// blocked the junctions (largest cell error 4.8% -> 5.1%).
   double keep_material_above = 0.012;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
