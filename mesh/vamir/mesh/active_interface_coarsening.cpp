@@ -88,9 +88,10 @@ bool ActiveInterfaceState::flat_fan(std::uint32_t v) const {
   return orient3d(a, b, c, mesh.points[v]) == 0;
 }
 
-void ActiveInterfaceState::collapse(std::uint32_t v, std::uint32_t u) {
+bool ActiveInterfaceState::collapse(std::uint32_t v, std::uint32_t u, Scratch& scratch) {
   const CellCoord c = cell_holding(mesh.points[v]);
-  apply(v, mesh.points[u], {c[0] / 2, c[1] / 2, c[2] / 2});
+  if (!apply_keeping_materials(v, mesh.points[u], {c[0] / 2, c[1] / 2, c[2] / 2}, scratch))
+    return false;
   for (const std::uint32_t f : topology.vertex_faces[v]) {
     Face& face = mesh.faces[f];
     if (has_vertex(face, u, grid.dimension)) {
@@ -100,6 +101,7 @@ void ActiveInterfaceState::collapse(std::uint32_t v, std::uint32_t u) {
     for (auto& k : face.vertex)
       if (k == v) k = u;
   }
+  return true;
 }
 
 // Drops removed faces and unused points, keeping the order of the rest.
@@ -145,11 +147,10 @@ int ActiveInterfaceState::coarsen() {
     }
     std::sort(nearest.begin(), nearest.end());
     for (const auto& [length, u] : nearest) {
-      if (!collapse_allowed(v, u, scratch)) continue;
+      if (!collapse_allowed(v, u, scratch) || !collapse(v, u, scratch)) continue;
       for (const std::uint32_t w : topology.neighbours[v]) locked[w] = 1;
       for (const std::uint32_t w : topology.neighbours[u]) locked[w] = 1;
       locked[v] = locked[u] = 1;
-      collapse(v, u);
       ++merges;
       break;
     }

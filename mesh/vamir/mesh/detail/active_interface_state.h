@@ -212,7 +212,9 @@ struct ActiveInterfaceState {
   bool collapse_allowed(std::uint32_t v, std::uint32_t u, Scratch& scratch) const;
   /// Whether all of v's faces lie exactly in one plane (the flat parts of a blocky seed mesh).
   bool flat_fan(std::uint32_t v) const;
-  void collapse(std::uint32_t v, std::uint32_t u);
+  /// Merges v into u; false (and nothing changes) where moving v onto u would take the last of a
+  /// material from a cell (apply_keeping_materials).
+  bool collapse(std::uint32_t v, std::uint32_t u, Scratch& scratch);
   /// Drops removed faces and unused points, keeping the order of the rest.
   void compact();
   /// One pass of edge collapses; returns the merges made.
