@@ -1,4 +1,4 @@
-# The paper's analytic cases, with exact fractions.
+# The paper's analytic cases, with exact fractions, and the exact fractions of closed meshes.
 add_library(vamir_cases STATIC
   cases.cpp
   common.cpp
@@ -8,8 +8,9 @@ add_library(vamir_cases STATIC
   measure.cpp
   polytope.cpp
   spheres.cpp
+  surface_fractions.cpp
   swirler.cpp
   voronoi.cpp
 )
-target_link_libraries(vamir_cases PUBLIC vamir_model PRIVATE vamir_geometry Freetype::Freetype)
+target_link_libraries(vamir_cases PUBLIC vamir_model PRIVATE vamir_geometry vamir_metric Freetype::Freetype)
 vamir_library(vamir_cases)

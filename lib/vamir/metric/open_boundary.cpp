@@ -4,8 +4,12 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "vamir/error.h"
+#include "vamir/metric/score.h"
 
 // Each material's region, bounded by its faces oriented outward, is closed when every edge (3D)
 // or endpoint (2D) is used as often in each direction.
@@ -97,6 +101,9 @@ OpenBoundary open_boundary(const Reconstruction& r) {
             open |= net != 0;
           }
           if (open) {
+            // Vertices run in increasing order and `local` is sorted: the first is the lowest.
+            if (result.count == 0)
+              result.first = {std::uint32_t(v), r.dimension == 2 ? std::uint32_t(v) : local[i].other};
             ++result.count;
             result.measure += r.dimension == 2 ? 1.0 : norm(r.points[local[i].other] - r.points[v]);
           }
@@ -107,6 +114,7 @@ OpenBoundary open_boundary(const Reconstruction& r) {
   });
   OpenBoundary total;
   for (const auto& p : partial) {
+    if (total.count == 0) total.first = p.first;
     total.count += p.count;
     total.measure += p.measure;
   }
@@ -114,3 +122,20 @@ OpenBoundary open_boundary(const Reconstruction& r) {
 }
 
 }  // namespace vamir::metric::detail
+
+namespace vamir::inline metric {
+
+std::optional<std::array<std::uint32_t, 2>> first_open_edge(const Reconstruction& r) {
+  const std::size_t used = r.dimension == 2 ? 2 : 3;
+  for (std::size_t f = 0; f < r.faces.size(); ++f)
+    for (std::size_t i = 0; i < used; ++i)
+      if (r.faces[f].vertex[i] >= r.points.size())
+        throw UsageError("face " + std::to_string(f) + " names vertex " +
+                         std::to_string(r.faces[f].vertex[i]) + " but the reconstruction has " +
+                         std::to_string(r.points.size()) + " vertices");
+  const detail::OpenBoundary open = detail::open_boundary(r);
+  if (open.count == 0) return std::nullopt;
+  return open.first;
+}
+
+}  // namespace vamir::metric

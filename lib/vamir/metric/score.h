@@ -1,7 +1,9 @@
 #pragma once
 // The metric (docs/ARCHITECTURE.md, "The metric"): exact per-cell, per-material volumes of a
 // reconstruction's closed regions, computed from its faces alone, and the errors derived from them.
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -83,6 +85,13 @@ Score score(const Problem& problem, const Reconstruction& reconstruction);
 /// \throw UsageError as above, or when `volumes` or the fractions do not have the grid's cells.
 Score score(const Problem& problem, const Reconstruction& reconstruction,
             const RegionVolumes& volumes);
+
+/// The first edge (3D; in 2D the vertex, given twice) where some region of `reconstruction` is
+/// not closed, as counted in Score::open_edges: an edge of a hole, or of a face oriented against
+/// its neighbours (its uses then add up instead of cancelling). Edges are ordered by their lower,
+/// then their higher vertex index; nullopt when every region is closed.
+/// \throw UsageError when a face names a vertex that does not exist.
+std::optional<std::array<std::uint32_t, 2>> first_open_edge(const Reconstruction& reconstruction);
 
 /// Smoothness: the mean angle (radians) between the normals of faces sharing an edge (3D) or a
 /// vertex (2D) and separating the same two materials, oriented consistently (towards the higher

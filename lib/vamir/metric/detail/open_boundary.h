@@ -1,5 +1,6 @@
 #pragma once
 // Internal to the metric: the open edges of a reconstruction's regions (Score::open_edges).
+#include <array>
 #include <cstdint>
 
 #include "vamir/reconstruction.h"
@@ -9,6 +10,8 @@ namespace vamir::inline metric::detail {
 struct OpenBoundary {
   std::int64_t count = 0;  ///< open edges (3D) or endpoints (2D)
   double measure = 0;      ///< total length of the open edges (3D); their count (2D)
+  /// The first open edge by (lowest vertex, other vertex); 2D: {vertex, vertex}. Valid if count > 0.
+  std::array<std::uint32_t, 2> first{};
 };
 
 /// The undirected edges (3D) or vertices (2D), matched by vertex index, where for some material

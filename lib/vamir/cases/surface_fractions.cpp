@@ -1,0 +1,151 @@
+#include "vamir/cases/surface_fractions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "vamir/cases/common.h"
+#include "vamir/error.h"
+#include "vamir/metric/score.h"
+
+namespace vamir::inline cases {
+namespace {
+
+constexpr MaterialId background = 0;
+
+// The metric's volumes carry a few ulps of the cell volume; an overlap is an excess beyond that.
+constexpr double overlap_tolerance = 1e-10;
+
+std::string point_text(const Vec3& p) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  return out.str();
+}
+
+void check_names(const std::vector<NamedSurface>& surfaces) {
+  if (surfaces.empty()) throw UsageError("no surfaces given");
+  std::set<std::string> seen{"background"};
+  for (const NamedSurface& s : surfaces)
+    if (!seen.insert(s.name).second)
+      throw UsageError(s.source + ": the material name `" + s.name +
+                       "` is taken (by another surface or the background)");
+}
+
+// Closed and consistently oriented: every edge used once in each direction, as the metric counts
+// open edges; then outward, i.e. a positive enclosed volume.
+void check_closed_outward(const NamedSurface& s) {
+  if (s.mesh.dimension != 3 || s.mesh.faces.empty())
+    throw InputError(s.source + ": the surface has no triangles");
+  if (const auto edge = first_open_edge(s.mesh))
+    throw InputError(s.source + ": the surface is not closed and consistently oriented at the edge " +
+                     point_text(s.mesh.points[(*edge)[0]]) + " - " +
+                     point_text(s.mesh.points[(*edge)[1]]) +
+                     " (a hole, or a face turned against its neighbours)");
+  double volume = 0;
+  for (const Face& f : s.mesh.faces)
+    volume += dot(s.mesh.points[f.vertex[0]],
+                  cross(s.mesh.points[f.vertex[1]], s.mesh.points[f.vertex[2]])) / 6;
+  if (!(volume > 0))
+    throw InputError(s.source + ": the surface encloses a volume of " + std::to_string(volume) +
+                     "; the rule is outward normals (a positive volume)");
+}
+
+Box bounding_box(const std::vector<NamedSurface>& surfaces) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Box box{{inf, inf, inf}, {-inf, -inf, -inf}};
+  for (const NamedSurface& s : surfaces)
+    for (const Face& f : s.mesh.faces)
+      for (const std::uint32_t v : f.vertex)
+        for (int a = 0; a < 3; ++a) {
+          box.lo[a] = std::min(box.lo[a], s.mesh.points[v][a]);
+          box.hi[a] = std::max(box.hi[a], s.mesh.points[v][a]);
+        }
+  return box;
+}
+
+// Every solid's faces with its material on the back (inside) and the outside on the front, so
+// region_volumes measures each solid on its own; the background is what they leave.
+Reconstruction solids(const std::vector<NamedSurface>& surfaces) {
+  Reconstruction all;
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    const Reconstruction& mesh = surfaces[k].mesh;
+    const auto shift = std::uint32_t(all.points.size());
+    all.points.insert(all.points.end(), mesh.points.begin(), mesh.points.end());
+    for (const Face& f : mesh.faces)
+      all.faces.push_back({{f.vertex[0] + shift, f.vertex[1] + shift, f.vertex[2] + shift},
+                           outside_material, MaterialId(k + 1)});
+  }
+  return all;
+}
+
+// The first cell (in index order) the solids overfill.
+void check_disjoint(const Grid& grid, const RegionVolumes& volumes,
+                    const std::vector<NamedSurface>& surfaces) {
+  for (CellIndex c = 0; c < grid.cell_count(); ++c) {
+    const auto cell = volumes.cell(c);
+    double sum = 0;
+    for (const MaterialFraction& e : cell) sum += e.fraction;
+    const double cell_volume = grid.cell_volume(c);
+    if (cell.size() < 2 || sum <= cell_volume * (1 + overlap_tolerance)) continue;
+    const CellCoord ijk = grid.coord(c);
+    throw InputError(surfaces[cell[0].material - 1].source + " and " +
+                     surfaces[cell[1].material - 1].source + ": the solids overlap in cell (" +
+                     std::to_string(ijk[0]) + ", " + std::to_string(ijk[1]) + ", " +
+                     std::to_string(ijk[2]) + "); the rule is disjoint solids");
+  }
+}
+
+}  // namespace
+
+Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options) {
+  const int n = options.resolution, pad = options.padding;
+  if (pad < 0 || n <= 2 * pad)
+    throw UsageError("the resolution " + std::to_string(n) + " leaves no cells inside a padding of " +
+                     std::to_string(pad) + " cells on each side");
+  const Vec3 extent = bounds.hi - bounds.lo;
+  int longest = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(extent[a]) || extent[a] < 0)
+      throw UsageError("the surfaces' bounding box is empty or not finite");
+    if (extent[a] > extent[longest]) longest = a;
+  }
+  if (!(extent[longest] > 0)) throw UsageError("the surfaces' bounding box has no extent");
+  const double h = extent[longest] / (n - 2 * pad);
+  CellCoord cells{};
+  Vec3 origin;
+  for (int a = 0; a < 3; ++a) {
+    const int inner = a == longest ? n - 2 * pad : std::clamp(int(std::ceil(extent[a] / h)), 1, n - 2 * pad);
+    cells[a] = inner + 2 * pad;
+    origin[a] = (bounds.lo[a] + bounds.hi[a]) / 2 - cells[a] * h / 2;
+  }
+  return make_uniform_grid(3, cells, origin, {h, h, h});
+}
+
+Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
+                          const SurfaceGridOptions& options) {
+  check_names(surfaces);
+  for (const NamedSurface& s : surfaces) check_closed_outward(s);
+  Problem p;
+  p.grid = fitted_grid(bounding_box(surfaces), options);
+  p.materials.push_back("background");
+  for (const NamedSurface& s : surfaces) p.materials.push_back(s.name);
+  const RegionVolumes volumes = region_volumes(p.grid, solids(surfaces));
+  check_disjoint(p.grid, volumes, surfaces);
+  p.fractions = generators::collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& ijk, std::vector<MaterialFraction>& out) {
+        const CellIndex c = p.grid.index(ijk);
+        const double cell_volume = p.grid.cell_volume(c);
+        double covered = 0;
+        for (const MaterialFraction& e : volumes.cell(c)) {
+          out.push_back({e.material, e.fraction / cell_volume});
+          covered += e.fraction / cell_volume;
+        }
+        if (covered < 1) out.push_back({background, 1 - covered});
+      });
+  return p;
+}
+
+}  // namespace vamir::cases

@@ -1,0 +1,49 @@
+#pragma once
+// Exact volume fractions of closed triangle meshes (scanned objects, CAD parts, any genus) on a
+// uniform grid fitted around them: ground truth for shapes no analytic case has.
+#include <string>
+#include <vector>
+
+#include "vamir/problem.h"
+#include "vamir/reconstruction.h"
+
+namespace vamir::inline cases {
+
+/// One material's solid, bounded by a closed triangle mesh whose normals point outward (the
+/// right-hand rule of each face, Face in reconstruction.h); face materials are ignored.
+struct NamedSurface {
+  std::string name;     ///< the material's name
+  std::string source;   ///< where it came from (the file), for messages
+  Reconstruction mesh;  ///< 3D
+};
+
+struct SurfaceGridOptions {
+  int resolution = 64;  ///< cells along the longest axis of the grid, padding included
+  int padding = 1;      ///< cells added beyond the meshes' bounding box on each side (>= 0)
+};
+
+/// The uniform grid of cubic cells fitted around `bounds`: `resolution` cells along its longest
+/// axis (`padding` of them beyond the box at each end), every other axis the fewest cells that
+/// cover the box plus the padding, centred on the box.
+/// \throw UsageError when resolution <= 2 * padding, padding < 0, or the box is empty or not finite.
+Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
+
+/// The fractions of `surfaces` on fitted_grid(their bounding box, options): material 0 is
+/// "background", material k + 1 the solid of surfaces[k]. Each cell's volumes are those the metric
+/// gives the solids (region_volumes: the divergence theorem over column prisms), so they are the
+/// exact polyhedron-cell intersection volumes to rounding; fractions below 1e-13 are dropped.
+///
+/// The solids must not overlap: a later-wins overlap would need the meshes' intersection, which is
+/// not computed. An overlap is refused where it overfills a cell (the solids' volumes there sum
+/// beyond the cell's by more than rounding); a smaller one fits in the cells' free volume and is
+/// not detected.
+/// \throw UsageError when `surfaces` is empty, a name repeats or is "background", or as
+///        fitted_grid.
+/// \throw InputError with one line naming the source and the first edge (its two end points) of
+///        a mesh that is open or inconsistently oriented (metric::first_open_edge); naming the cell
+///        and the two sources where solids overlap; when a mesh has no faces or encloses a
+///        negative volume (normals pointing inward).
+Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
+                          const SurfaceGridOptions& options = {});
+
+}  // namespace vamir::cases
