@@ -11,6 +11,7 @@ endfunction()
 
 vamir_test(model_test vamir::vamir)
 vamir_test(cases_test vamir::vamir)
+vamir_test(surface_fractions_test vamir::vamir)
 vamir_test(case_table_test vamir::vamir)
 vamir_test(vertex_labels_test vamir::vamir)
 vamir_test(discrete_boundary_test vamir::vamir)
