@@ -1,6 +1,8 @@
 // `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--format F] [--layout L]`
+// `vamir generate mesh --from SURFACE [--from SURFACE ...] [--res N] [--padding P] -o FILE`
 // FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
 #include <algorithm>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -10,7 +12,10 @@
 #include "commands.h"
 #include "input.h"
 #include "vamir/cases/cases.h"
+#include "vamir/cases/surface_fractions.h"
+#include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
+#include "vamir/meshio/reconstruction_io.h"
 
 namespace vamir::cli {
 namespace {
@@ -18,15 +23,39 @@ namespace {
 struct GenerateArguments {
   std::string name;
   CaseOptions options;
+  std::vector<std::string> surfaces;  ///< mesh: the closed surfaces, one material each
+  int padding = SurfaceGridOptions{}.padding;
   std::string output;
   std::string format = "auto";
   std::string layout = "array_per_material";
 };
 
+constexpr const char* mesh_case = "mesh";
+
+std::vector<std::string> generate_names() {
+  std::vector<std::string> names = case_names();
+  names.emplace_back(mesh_case);
+  return names;
+}
+
 std::string case_list() {
   std::string text = "Cases:\n";
   for (const auto& name : case_names()) text += "  " + name + ": " + case_description(name) + "\n";
-  return text;
+  return text + "  " + mesh_case +
+         ": the exact fractions of closed, outward-oriented triangle meshes (--from, one material "
+         "each, named after the file; OBJ, OFF, STL, PLY, VTK polydata) on a grid fitted around "
+         "them, the rest `background` (default 64 cells along the longest axis)\n";
+}
+
+// Each --from file is a material named after its stem (meshio::read_region reads every format).
+Problem surface_case(const GenerateArguments& args) {
+  std::vector<NamedSurface> surfaces;
+  for (const std::string& path : args.surfaces)
+    surfaces.push_back({std::filesystem::path(path).stem().string(), path, read_region(path, 0, 3)});
+  SurfaceGridOptions grid;
+  if (args.options.resolution > 0) grid.resolution = args.options.resolution;
+  grid.padding = args.padding;
+  return surface_fractions(surfaces, grid);
 }
 
 /// One value when every axis has it, else the values joined by commas (as --spacing reads them).
@@ -51,7 +80,11 @@ void print_npy_geometry(const Grid& grid, const std::string& path) {
 }
 
 void run_generate(const GenerateArguments& args) {
-  const Problem problem = generate_case(args.name, args.options);
+  const bool mesh = args.name == mesh_case;
+  if (mesh == args.surfaces.empty())
+    throw UsageError(mesh ? "generate mesh needs at least one --from SURFACE"
+                          : "--from is only for generate mesh");
+  const Problem problem = mesh ? surface_case(args) : generate_case(args.name, args.options);
   WriteOptions write;
   write.format = format_from_name(args.format);
   write.layout = layout_from_name(args.layout);
@@ -67,11 +100,14 @@ void add_generate_command(CLI::App& app) {
   cmd->footer(case_list());
   cmd->add_option("CASE", args->name, "Case name (see the list below)")
       ->required()
-      ->check(CLI::IsMember(case_names()));
+      ->check(CLI::IsMember(generate_names()));
   cmd->add_option("--res", args->options.resolution,
                   "Cells per axis (0: the case's default; heightfield scales x and y)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--materials", args->options.materials, "Number of materials for voronoi (0: default 8)")
+      ->check(CLI::Range(0, std::numeric_limits<int>::max()));
+  cmd->add_option("--from", args->surfaces, "mesh: a closed surface file (repeat for more materials)");
+  cmd->add_option("--padding", args->padding, "mesh: cells of background beyond the surfaces on each side")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
   cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")->required();
