@@ -51,7 +51,8 @@ std::string case_list() {
 Problem surface_case(const GenerateArguments& args) {
   std::vector<NamedSurface> surfaces;
   for (const std::string& path : args.surfaces)
-    surfaces.push_back({std::filesystem::path(path).stem().string(), path, read_region(path, 0, 3)});
+    surfaces.push_back(
+        {std::filesystem::path(path).stem().string(), path, read_region(path, 0, 3)});
   SurfaceGridOptions grid;
   if (args.options.resolution > 0) grid.resolution = args.options.resolution;
   grid.padding = args.padding;
@@ -62,7 +63,8 @@ Problem surface_case(const GenerateArguments& args) {
 std::string axis_list(const std::vector<double>& values) {
   std::ostringstream out;
   out << std::setprecision(17);
-  const bool same = std::all_of(values.begin(), values.end(), [&](double v) { return v == values[0]; });
+  const bool same =
+      std::all_of(values.begin(), values.end(), [&](double v) { return v == values[0]; });
   for (std::size_t a = 0; a < (same ? 1 : values.size()); ++a) out << (a ? "," : "") << values[a];
   return out.str();
 }
@@ -96,7 +98,8 @@ void run_generate(const GenerateArguments& args) {
 
 void add_generate_command(CLI::App& app) {
   auto args = std::make_shared<GenerateArguments>();
-  CLI::App* cmd = app.add_subcommand("generate", "Write one of the paper's analytic cases as a fraction file");
+  CLI::App* cmd =
+      app.add_subcommand("generate", "Write one of the paper's analytic cases as a fraction file");
   cmd->footer(case_list());
   cmd->add_option("CASE", args->name, "Case name (see the list below)")
       ->required()
@@ -104,18 +107,24 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--res", args->options.resolution,
                   "Cells per axis (0: the case's default; heightfield scales x and y)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-  cmd->add_option("--materials", args->options.materials, "Number of materials for voronoi (0: default 8)")
+  cmd->add_option("--materials", args->options.materials,
+                  "Number of materials for voronoi (0: default 8)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-  cmd->add_option("--from", args->surfaces, "mesh: a closed surface file (repeat for more materials)");
-  cmd->add_option("--padding", args->padding, "mesh: cells of background beyond the surfaces on each side")
+  cmd->add_option("--from", args->surfaces,
+                  "mesh: a closed surface file (repeat for more materials)");
+  cmd->add_option("--padding", args->padding,
+                  "mesh: cells of background beyond the surfaces on each side")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
-  cmd->add_option("-o,--output", args->output, "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")->required();
+  cmd->add_option("-o,--output", args->output,
+                  "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")
+      ->required();
   std::vector<std::string> formats;
   for (const auto name : format_names()) formats.emplace_back(name);
-  cmd->add_option("--format", args->format,
-                  "File format and encoding of VTK files (auto: by extension, .vtk binary, .vti/.vtr raw "
-                  "appended; .npy and .vdb: auto only)")
+  cmd->add_option(
+         "--format", args->format,
+         "File format and encoding of VTK files (auto: by extension, .vtk binary, .vti/.vtr raw "
+         "appended; .npy and .vdb: auto only)")
       ->check(CLI::IsMember(formats));
   cmd->add_option("--layout", args->layout,
                   "array_per_material (one array vf_<name> each) or multi_component (one array "

@@ -20,7 +20,8 @@ namespace {
 Reconstruction box_mesh(const Vec3& lo, const Vec3& size) {
   Reconstruction r;
   for (int v = 0; v < 8; ++v)
-    r.points.push_back({lo.x + (v & 1) * size.x, lo.y + (v >> 1 & 1) * size.y, lo.z + (v >> 2 & 1) * size.z});
+    r.points.push_back(
+        {lo.x + (v & 1) * size.x, lo.y + (v >> 1 & 1) * size.y, lo.z + (v >> 2 & 1) * size.z});
   const std::array<std::array<std::uint32_t, 4>, 6> quads{
       {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}}};
   for (const auto& q : quads) {
@@ -54,7 +55,8 @@ double overlap(double a0, double a1, double b0, double b1) {
 
 double material_volume(const Problem& p, MaterialId m) {
   double v = 0;
-  for (CellIndex c = 0; c < p.grid.cell_count(); ++c) v += p.fractions.of(c, m) * p.grid.cell_volume(c);
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
+    v += p.fractions.of(c, m) * p.grid.cell_volume(c);
   return v;
 }
 
@@ -62,7 +64,8 @@ TEST(SurfaceFractions, CuboidOffsetByFractionsOfACellHasItsClosedFormVolumes) {
   // The long axis fits the grid; the short ones are centred in whole cells, so their faces fall
   // at fractions of a cell.
   const Vec3 lo{0.1, -0.3, 0.25}, size{1, 0.73, 0.41};
-  Problem p = surface_fractions({{"box", "box", box_mesh(lo, size)}}, {.resolution = 10, .padding = 2});
+  Problem p =
+      surface_fractions({{"box", "box", box_mesh(lo, size)}}, {.resolution = 10, .padding = 2});
   EXPECT_EQ(validate(p, "box").changed_cells, 0);
   ASSERT_EQ(p.materials, (std::vector<std::string>{"background", "box"}));
   const CellCoord n = p.grid.cells();
@@ -81,7 +84,8 @@ TEST(SurfaceFractions, CuboidOffsetByFractionsOfACellHasItsClosedFormVolumes) {
 }
 
 TEST(SurfaceFractions, RotatedUnitCubeMatchesAnIndependentClipping) {
-  const Reconstruction cube = rotated(box_mesh({0.2, 0.1, -0.4}, {1, 1, 1}), {1, 2, 3}, 0.7, {0.5, 0.4, 0.3});
+  const Reconstruction cube =
+      rotated(box_mesh({0.2, 0.1, -0.4}, {1, 1, 1}), {1, 2, 3}, 0.7, {0.5, 0.4, 0.3});
   ASSERT_NEAR(signed_volume(cube), 1, 1e-14);
   Problem p = surface_fractions({{"cube", "cube", cube}}, {.resolution = 12, .padding = 1});
   EXPECT_EQ(validate(p, "cube").changed_cells, 0);
@@ -93,8 +97,10 @@ TEST(SurfaceFractions, RotatedUnitCubeMatchesAnIndependentClipping) {
   for (const Vec3& q : cube.points) centre += q * (1.0 / 8);
   std::vector<double> reference(p.grid.cell_count(), 0);
   for (const Face& f : cube.faces)
-    clip_tetrahedron(p.grid, {centre, cube.points[f.vertex[0]], cube.points[f.vertex[1]], cube.points[f.vertex[2]]},
-                     [&](CellIndex c, double v) { reference[c] += v; });
+    clip_tetrahedron(
+        p.grid,
+        {centre, cube.points[f.vertex[0]], cube.points[f.vertex[1]], cube.points[f.vertex[2]]},
+        [&](CellIndex c, double v) { reference[c] += v; });
   int mixed = 0;
   for (CellIndex c = 0; c < p.grid.cell_count(); ++c) {
     const double expected = reference[c] / p.grid.cell_volume(c);
@@ -137,8 +143,9 @@ TEST(SurfaceFractions, RefusesAFlippedFace) {
   Reconstruction cube = box_mesh({0, 0, 0}, {1, 1, 1});
   std::swap(cube.faces[5].vertex[1], cube.faces[5].vertex[2]);
   const std::string message = refusal({{"cube", "flipped.obj", cube}});
-  EXPECT_NE(message.find("flipped.obj: the surface is not closed and consistently oriented at the edge"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find("flipped.obj: the surface is not closed and consistently oriented at the edge"),
+      std::string::npos)
       << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
@@ -149,8 +156,10 @@ TEST(SurfaceFractions, RefusesInwardNormalsAndOverlaps) {
   EXPECT_NE(refusal({{"cube", "in.ply", inward}}).find("outward normals"), std::string::npos);
   const std::string overlap = refusal({{"a", "a.ply", box_mesh({0, 0, 0}, {1, 1, 1})},
                                        {"b", "b.ply", box_mesh({0.5, 0.5, 0.5}, {1, 1, 1})}});
-  EXPECT_NE(overlap.find("a.ply and b.ply: the solids overlap in cell"), std::string::npos) << overlap;
-  EXPECT_THROW(surface_fractions({{"background", "x.ply", box_mesh({0, 0, 0}, {1, 1, 1})}}), UsageError);
+  EXPECT_NE(overlap.find("a.ply and b.ply: the solids overlap in cell"), std::string::npos)
+      << overlap;
+  EXPECT_THROW(surface_fractions({{"background", "x.ply", box_mesh({0, 0, 0}, {1, 1, 1})}}),
+               UsageError);
 }
 
 }  // namespace

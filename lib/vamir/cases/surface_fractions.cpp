@@ -40,14 +40,15 @@ void check_closed_outward(const NamedSurface& s) {
   if (s.mesh.dimension != 3 || s.mesh.faces.empty())
     throw InputError(s.source + ": the surface has no triangles");
   if (const auto edge = first_open_edge(s.mesh))
-    throw InputError(s.source + ": the surface is not closed and consistently oriented at the edge " +
-                     point_text(s.mesh.points[(*edge)[0]]) + " - " +
-                     point_text(s.mesh.points[(*edge)[1]]) +
-                     " (a hole, or a face turned against its neighbours)");
+    throw InputError(
+        s.source + ": the surface is not closed and consistently oriented at the edge " +
+        point_text(s.mesh.points[(*edge)[0]]) + " - " + point_text(s.mesh.points[(*edge)[1]]) +
+        " (a hole, or a face turned against its neighbours)");
   double volume = 0;
   for (const Face& f : s.mesh.faces)
     volume += dot(s.mesh.points[f.vertex[0]],
-                  cross(s.mesh.points[f.vertex[1]], s.mesh.points[f.vertex[2]])) / 6;
+                  cross(s.mesh.points[f.vertex[1]], s.mesh.points[f.vertex[2]])) /
+              6;
   if (!(volume > 0))
     throw InputError(s.source + ": the surface encloses a volume of " + std::to_string(volume) +
                      "; the rule is outward normals (a positive volume)");
@@ -76,7 +77,8 @@ Reconstruction solids(const std::vector<NamedSurface>& surfaces) {
     all.points.insert(all.points.end(), mesh.points.begin(), mesh.points.end());
     for (const Face& f : mesh.faces)
       all.faces.push_back({{f.vertex[0] + shift, f.vertex[1] + shift, f.vertex[2] + shift},
-                           outside_material, MaterialId(k + 1)});
+                           outside_material,
+                           MaterialId(k + 1)});
   }
   return all;
 }
@@ -103,8 +105,9 @@ void check_disjoint(const Grid& grid, const RegionVolumes& volumes,
 Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options) {
   const int n = options.resolution, pad = options.padding;
   if (pad < 0 || n <= 2 * pad)
-    throw UsageError("the resolution " + std::to_string(n) + " leaves no cells inside a padding of " +
-                     std::to_string(pad) + " cells on each side");
+    throw UsageError("the resolution " + std::to_string(n) +
+                     " leaves no cells inside a padding of " + std::to_string(pad) +
+                     " cells on each side");
   const Vec3 extent = bounds.hi - bounds.lo;
   int longest = 0;
   for (int a = 0; a < 3; ++a) {
@@ -117,7 +120,8 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options) {
   CellCoord cells{};
   Vec3 origin;
   for (int a = 0; a < 3; ++a) {
-    const int inner = a == longest ? n - 2 * pad : std::clamp(int(std::ceil(extent[a] / h)), 1, n - 2 * pad);
+    const int inner =
+        a == longest ? n - 2 * pad : std::clamp(int(std::ceil(extent[a] / h)), 1, n - 2 * pad);
     cells[a] = inner + 2 * pad;
     origin[a] = (bounds.lo[a] + bounds.hi[a]) / 2 - cells[a] * h / 2;
   }
@@ -148,4 +152,4 @@ Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
   return p;
 }
 
-}  // namespace vamir::cases
+}  // namespace vamir::inline cases

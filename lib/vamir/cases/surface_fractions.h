@@ -25,7 +25,8 @@ struct SurfaceGridOptions {
 /// The uniform grid of cubic cells fitted around `bounds`: `resolution` cells along its longest
 /// axis (`padding` of them beyond the box at each end), every other axis the fewest cells that
 /// cover the box plus the padding, centred on the box.
-/// \throw UsageError when resolution <= 2 * padding, padding < 0, or the box is empty or not finite.
+/// \throw UsageError when resolution <= 2 * padding, padding < 0, or the box is empty or not
+/// finite.
 Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 
 /// The fractions of `surfaces` on fitted_grid(their bounding box, options): material 0 is
@@ -46,4 +47,4 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
                           const SurfaceGridOptions& options = {});
 
-}  // namespace vamir::cases
+}  // namespace vamir::inline cases

@@ -103,7 +103,8 @@ OpenBoundary open_boundary(const Reconstruction& r) {
           if (open) {
             // Vertices run in increasing order and `local` is sorted: the first is the lowest.
             if (result.count == 0)
-              result.first = {std::uint32_t(v), r.dimension == 2 ? std::uint32_t(v) : local[i].other};
+              result.first = {std::uint32_t(v),
+                              r.dimension == 2 ? std::uint32_t(v) : local[i].other};
             ++result.count;
             result.measure += r.dimension == 2 ? 1.0 : norm(r.points[local[i].other] - r.points[v]);
           }
@@ -121,7 +122,7 @@ OpenBoundary open_boundary(const Reconstruction& r) {
   return total;
 }
 
-}  // namespace vamir::metric::detail
+}  // namespace vamir::inline metric::detail
 
 namespace vamir::inline metric {
 
@@ -138,4 +139,4 @@ std::optional<std::array<std::uint32_t, 2>> first_open_edge(const Reconstruction
   return open.first;
 }
 
-}  // namespace vamir::metric
+}  // namespace vamir::inline metric

@@ -100,4 +100,4 @@ std::optional<std::array<std::uint32_t, 2>> first_open_edge(const Reconstruction
 /// \throw UsageError when a face names a vertex that does not exist.
 double mean_normal_angle(const Reconstruction& reconstruction);
 
-}  // namespace vamir::metric
+}  // namespace vamir::inline metric

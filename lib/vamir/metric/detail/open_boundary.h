@@ -10,7 +10,8 @@ namespace vamir::inline metric::detail {
 struct OpenBoundary {
   std::int64_t count = 0;  ///< open edges (3D) or endpoints (2D)
   double measure = 0;      ///< total length of the open edges (3D); their count (2D)
-  /// The first open edge by (lowest vertex, other vertex); 2D: {vertex, vertex}. Valid if count > 0.
+  /// The first open edge by (lowest vertex, other vertex); 2D: {vertex, vertex}. Valid if count >
+  /// 0.
   std::array<std::uint32_t, 2> first{};
 };
 
@@ -20,4 +21,4 @@ struct OpenBoundary {
 /// \pre every face names existing vertices (check_reconstruction).
 OpenBoundary open_boundary(const Reconstruction& r);
 
-}  // namespace vamir::metric::detail
+}  // namespace vamir::inline metric::detail
