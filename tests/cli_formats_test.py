@@ -6,24 +6,18 @@ Run by ctest with the path of the vamir executable as the first argument. Uses D
 (python3-numpy) to write and read .npy files as numpy does, when it is installed."""
 import json
 import os
-import struct
-import subprocess
-import sys
-import tempfile
 import unittest
+from cli_support import TempDirTest, main, png_size, run
 
 try:
     import numpy
 except ImportError:
     numpy = None
 
-VAMIR = None
 FORMATS = ("vtk", "vti", "vtr", "npy", "vdb")
 SPACING = repr(1 / 12)
 
 
-def run(*args, cwd=None):
-    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True, cwd=cwd)
 
 
 def geometry(path):
@@ -37,31 +31,7 @@ def info(path):
     return json.loads(r.stdout)
 
 
-def png_size(path):
-    with open(path, "rb") as f:
-        head = f.read(24)
-    assert head[:8] == b"\x89PNG\r\n\x1a\n", path
-    return struct.unpack(">II", head[16:24])
-
-
-class Temp(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def expect_input_error(self, r, path):
-        self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertEqual(r.stdout, "")
-        lines = r.stderr.strip().splitlines()
-        self.assertEqual(len(lines), 1, r.stderr)
-        self.assertIn(path, lines[0])
-
+class Temp(TempDirTest):
     def leftovers(self):
         return sorted(n for n in os.listdir(self.dir) if ".tmp" in n)
 
@@ -234,5 +204,4 @@ class Pictures(Temp):
 
 
 if __name__ == "__main__":
-    VAMIR = os.path.abspath(sys.argv.pop(1))
-    unittest.main()
+    main()

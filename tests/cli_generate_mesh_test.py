@@ -7,12 +7,8 @@ import json
 import math
 import os
 import struct
-import subprocess
-import sys
-import tempfile
-import unittest
+from cli_support import TempDirTest, main, run
 
-VAMIR = None
 
 # The unit cube: corner v has x, y, z bits 0, 1, 2; each side two outward triangles.
 CORNERS = [(v & 1, v >> 1 & 1, v >> 2 & 1) for v in range(8)]
@@ -20,8 +16,6 @@ QUADS = [(0, 4, 6, 2), (1, 3, 7, 5), (0, 1, 5, 4), (2, 6, 7, 3), (0, 2, 3, 1), (
 TRIANGLES = [t for q in QUADS for t in ((q[0], q[1], q[2]), (q[0], q[2], q[3]))]
 
 
-def run(*args):
-    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True)
 
 
 def rotated(points, axis, angle):
@@ -49,17 +43,7 @@ def write_binary_ply(path, points, triangles):
             f.write(struct.pack("<B3i", 3, *t))
 
 
-class GenerateMesh(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class GenerateMesh(TempDirTest):
     def test_rotated_cube_from_ply_is_exact_and_reconstructs(self):
         write_binary_ply(self.path("cube.ply"), rotated(CORNERS, (1, 2, 3), 0.7), TRIANGLES)
         r = run("generate", "mesh", "--from", self.path("cube.ply"), "--res", 16, "--padding", 2,
@@ -108,5 +92,4 @@ class GenerateMesh(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    VAMIR = os.path.abspath(sys.argv.pop(1))
-    unittest.main()
+    main()

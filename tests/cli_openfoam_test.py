@@ -11,16 +11,14 @@ import os
 import re
 import shutil
 import subprocess
-import sys
-import tempfile
-import unittest
 import xml.etree.ElementTree as ElementTree
 
 import numpy
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+import cli_support
+from cli_support import TempDirTest, main, run
 
-VAMIR = None
 CASES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "openfoam", "cases")
 CASE = os.path.join(CASES, "damBreak2d")
 DECOMPOSED = os.path.join(CASES, "damBreak2d_decomposed")
@@ -29,8 +27,6 @@ SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DATA_CASE = os.path.join(SOURCE, "data", "openfoam", "damBreak")
 
 
-def run(*args):
-    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True)
 
 
 def info(path, *options):
@@ -74,25 +70,7 @@ def foam_scalars(path):
     return numpy.array(values)
 
 
-class Temp(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
-    def expect_input_error(self, r, named):
-        self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertEqual(r.stdout, "")
-        lines = r.stderr.strip().split("\n")
-        self.assertEqual(len(lines), 1, r.stderr)
-        self.assertIn(named, lines[0])
-        return lines[0]
-
+class Temp(TempDirTest):
     def reconstruct(self, source, name, *options):
         out = self.path(name)
         r = run("reconstruct", source, "-o", out, "--max-sweeps", 30, *options)
@@ -424,7 +402,7 @@ class BundledCase(Temp):
         self.assertGreaterEqual(len(commands), 3)
         for args in commands:
             args = [DATA_CASE if a == "data/openfoam/damBreak" else a for a in args]
-            r = subprocess.run([VAMIR, *args], capture_output=True, text=True, cwd=self.dir)
+            r = subprocess.run([cli_support.executable, *args], capture_output=True, text=True, cwd=self.dir)
             self.assertEqual(r.returncode, 0, (args, r.stderr))
         self.assertGreater(len(read_mesh(self.path("dam.vtp"))[0]), 0)
         root = ElementTree.parse(self.path("dam.pvd")).getroot()
@@ -470,5 +448,4 @@ class BadCases(Temp):
 
 
 if __name__ == "__main__":
-    VAMIR = os.path.abspath(sys.argv.pop(1))
-    unittest.main()
+    main()

@@ -9,34 +9,21 @@ import csv
 import json
 import os
 import shutil
-import struct
 import subprocess
-import sys
-import tempfile
-import unittest
+from cli_support import TempDirTest, main, png_size, run
 
 try:
     from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 except ImportError:
     vtkXMLPolyDataReader = None
 
-VAMIR = None
 
 
-def run(*args, cwd=None):
-    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True, cwd=cwd)
 
 
 def load_json(path):
     with open(path) as f:
         return json.load(f)
-
-
-def png_size(path):
-    with open(path, "rb") as f:
-        head = f.read(24)
-    assert head[:8] == b"\x89PNG\r\n\x1a\n", path
-    return struct.unpack(">II", head[16:24])
 
 
 def write_field_case(path, n):
@@ -58,17 +45,7 @@ def write_field_case(path, n):
             f.write("\n".join(repr(v) for v in values) + "\n")
 
 
-class Temp(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class Temp(TempDirTest):
     def generate(self, case, *extra):
         out = self.path(case + ".vti")
         r = run("generate", case, "-o", out, *extra)
@@ -269,5 +246,4 @@ class Compare(Temp):
 
 
 if __name__ == "__main__":
-    VAMIR = os.path.abspath(sys.argv.pop(1))
-    unittest.main(verbosity=2)
+    main(verbosity=2)

@@ -11,10 +11,8 @@ piece.
 Usage: vtk_parallel_test.py VAMIR. Exits 77 (skipped) when `import vtk` fails.
 """
 import os
-import subprocess
 import sys
-import tempfile
-import unittest
+from cli_support import TempDirTest, main, run
 
 try:
     import numpy
@@ -25,11 +23,8 @@ except ImportError:
     print("SKIP: the vtk Python module (python3-vtk9) or numpy is not installed")
     sys.exit(77)
 
-VAMIR = None
 
 
-def run(*args):
-    return subprocess.run([VAMIR, *map(str, args)], capture_output=True, text=True)
 
 
 def add_cell_arrays(dataset, cells, seed):
@@ -135,17 +130,7 @@ def read_vtr(path):
     return {cells.GetArrayName(i): vtk_to_numpy(cells.GetArray(i)) for i in range(cells.GetNumberOfArrays())}
 
 
-class Parallel(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
-    def path(self, name):
-        return os.path.join(self.dir, name)
-
+class Parallel(TempDirTest):
     def piece_files(self, stem, extension):
         return sorted(f for f in os.listdir(self.dir) if f.startswith(stem + "_") and f.endswith(extension))
 
@@ -280,5 +265,4 @@ class Parallel(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    VAMIR = sys.argv.pop(1)
-    unittest.main(verbosity=2)
+    main(verbosity=2)

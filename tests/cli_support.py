@@ -1,0 +1,49 @@
+"""What the command-line tests share: the vamir executable under test, running it, a temporary
+directory per test, the one-line input-error check and PNG sizes. A test script ends with
+main(), which takes the executable from its first argument and runs the script's tests."""
+import os
+import struct
+import subprocess
+import sys
+import tempfile
+import unittest
+
+executable = None
+
+
+def run(*args, cwd=None):
+    return subprocess.run([executable, *map(str, args)], capture_output=True, text=True, cwd=cwd)
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n", path
+    return struct.unpack(">II", head[16:24])
+
+
+class TempDirTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def expect_input_error(self, r, named):
+        """Bad input: exit 1, nothing on stdout, one line on stderr naming `named`."""
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stdout, "")
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        self.assertIn(named, lines[0])
+        return lines[0]
+
+
+def main(verbosity=1):
+    global executable
+    executable = os.path.abspath(sys.argv.pop(1))
+    unittest.main(verbosity=verbosity)
