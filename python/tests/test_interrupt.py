@@ -65,8 +65,10 @@ def test_ctrl_c_stops_a_level_set_step_within_a_second():
     e1 = ev.step()
     step_seconds = time.perf_counter() - start
     latencies = []
-    # Signals early in a step (moves, renormalization) and late (the measurement, half of it).
-    for fraction in [0.3, 0.75]:
+    # Signals early in a step (moves, renormalization) and in its second half (the measurement),
+    # at half the first step's time rather than later: on a loaded machine a later step can be a
+    # quarter faster than the first and end before the signal.
+    for fraction in [0.25, 0.5]:
         timer, sent = interrupt_after(fraction * step_seconds)
         try:
             with pytest.raises(KeyboardInterrupt):
