@@ -154,9 +154,7 @@ Bridge cheapest_bridge(const Problem& problem, const Seed& seed, const SubcellGr
         if (y.cell < 0) continue;
         if (seed.subcell_offset[y.cell] < 0) {
           if (seed.cell_material[y.cell] != m) continue;
-          Bridge b = path_to(k);
-          b.reached.cell = -1;
-          return b;
+          return path_to(k);  // reached a pure cell of m: `reached` stays -1
         }
         y.s = sub.facing[x.s * sub.directions + dir];
       }

@@ -31,7 +31,7 @@ struct SeedOptions {
   /// Join the islands the discretized boundary method leaves (spray, films and filaments
   /// thinner than a cell) to their material by one-subcell bridges (island_bridges.h): far
   /// fewer pieces (damBreak 96^2 at t = 0.6 s, floor 1e-3: water 118 -> 10), but the evolution
-  /// cannot hold a bridge's cells at their volumes (E 0.012% -> 0.068%). Off by default.
+  /// cannot hold a bridge's cells at their volumes (E 0.024% -> 0.052%). Off by default.
   bool bridge_islands = false;
 };
 
