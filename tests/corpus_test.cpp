@@ -10,7 +10,6 @@
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/api/reconstruct.h"
-#include "vamir/mesh/active_interface.h"
 #include "vamir/metric/score.h"
 #include "vamir/validate.h"
 
@@ -88,25 +87,36 @@ TEST(Corpus, TheNoiseFloorTakesTheSpecksOutOfTheDamBreak) {
 
 TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
   // interFoam smears the free surface over two or three cells, leaving films of a few percent of
-  // a cell above it. Before the sliver limit and the evolution's hold on materials, their cells
-  // lost the water altogether (largest cell error 5.8%, E 0.069%).
+  // a cell above it. Before the evolution held and regrew them, their cells lost the water
+  // altogether (largest cell error 5.8%, E 0.069%; with slivers of up to 1.2% dropped and held
+  // only above 1.2%: 1.16%, E 0.018%).
   const Problem p = read_problem((corpus / "dambreak-N96-t0.6.vti").string());
-  ReconstructOptions options;
-  options.seed.noise_floor = 1e-3;
-  const ReconstructResult r = reconstruct(p, options);
+  const ReconstructResult r = reconstruct(p);
   EXPECT_EQ(r.score.open_edges, 0);
-  EXPECT_LT(r.score.e_max, 0.015);
-  EXPECT_LT(r.score.e_mixed, 0.0003);
+  EXPECT_LT(r.score.partition_defect, 1e-12);
+  EXPECT_LT(r.score.e_max, 0.005);
+  EXPECT_LT(r.score.e_mixed, 1e-4);
+  // Films of 0.1-5% keep at least half of their material, all but a few, which the regrowth
+  // does not reach (2 of 324 with the defaults).
   const RegionVolumes volumes = region_volumes(p.grid, r.reconstruction);
-  const double limit = mesh::ActiveInterfaceOptions{}.keep_material_above;
-  int held = 0;
+  int films = 0, traces = 0;
   for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
     for (const MaterialFraction& e : p.fractions.cell(c)) {
-      if (e.fraction <= limit || e.fraction == 1) continue;
-      ++held;
-      EXPECT_GT(volumes.of(c, e.material), 0.0) << "cell " << c << " lost " << p.materials[e.material];
+      if (e.fraction < 1e-3 || e.fraction > 0.05) continue;
+      ++films;
+      if (volumes.of(c, e.material) < 0.5 * e.fraction * p.grid.cell_volume(c)) ++traces;
     }
-  EXPECT_GT(held, 100);
+  EXPECT_GT(films, 300);
+  EXPECT_LT(traces, films / 50) << traces << " of " << films << " films left as traces";
+}
+
+TEST(Corpus, TheFourPhaseDamBreakKeepsItsThinLayers) {
+  const Problem p = read_problem((corpus / "dambreak4phase-N96-t0.5.vti").string());
+  const ReconstructResult r = reconstruct(p);
+  EXPECT_EQ(r.score.open_edges, 0);
+  EXPECT_LT(r.score.partition_defect, 1e-12);
+  EXPECT_LT(r.score.e_max, 0.01);
+  EXPECT_LT(r.score.e_mixed, 3e-4);
 }
 
 TEST(Corpus, BridgesJoinTheSprayOfTheDamBreak) {

@@ -226,7 +226,9 @@ TEST(Slivers, IsolatedCornerSliverIsDropped) {
   cells[4] = {{0, 0.998}, {1, 0.002}};  // the centre: a sliver of 1
   const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
-  const DiscreteBoundaryResult r = discretized_boundary(p, seed);
+  DiscreteBoundaryOptions options;
+  options.sliver_drop_limit_2d = options.sliver_drop_limit;  // the 3D rule, on a 2D grid
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed, options);
   EXPECT_EQ(r.dropped_slivers, 1);
   EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 25}}));
   EXPECT_EQ(r.energy.size(), std::size_t(r.sweeps) + 2);
@@ -242,8 +244,23 @@ TEST(Slivers, ASliverAboveTheDropLimitIsKept) {
   cells[4] = {{0, 0.97}, {1, 0.03}};
   const Problem p = three_by_three(cells);
   Seed seed = all_discrete_seed(p, 5);
-  const DiscreteBoundaryResult r = discretized_boundary(p, seed);
+  DiscreteBoundaryOptions options;
+  options.sliver_drop_limit_2d = options.sliver_drop_limit;
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed, options);
   EXPECT_GT(0.03, DiscreteBoundaryOptions{}.sliver_drop_limit);
+  EXPECT_EQ(r.dropped_slivers, 0);
+  EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 24}, {1, 1}}));
+}
+
+TEST(Slivers, TwoDimensionalSliversAreKept) {
+  // In 2D a subcell is 4% of a cell and the evolution holds and regrows what the Seed gives
+  // (active_interface.h): the corner sliver of 0.2% stays, to be shrunk to its volume.
+  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
+  cells[6] = {{1, 1.0}};
+  cells[4] = {{0, 0.998}, {1, 0.002}};
+  const Problem p = three_by_three(cells);
+  Seed seed = all_discrete_seed(p, 5);
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_EQ(r.dropped_slivers, 0);
   EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 24}, {1, 1}}));
 }

@@ -345,7 +345,9 @@ DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
   place_discrete_subcells(problem, seed);
   DiscreteBoundaryResult result = quench(seed, options);
   if (options.bridge_islands) result.bridges = bridge_islands(problem, seed);
-  result.dropped_slivers = drop_isolated_slivers(problem, seed, options.sliver_drop_limit);
+  result.dropped_slivers = drop_isolated_slivers(
+      problem, seed,
+      problem.grid.dimension == 3 ? options.sliver_drop_limit : options.sliver_drop_limit_2d);
   if (result.bridges.bridges > 0 || result.dropped_slivers > 0)
     result.energy.push_back(potts_energy(seed));
   return result;

@@ -36,11 +36,18 @@ struct DiscreteBoundaryOptions {
   /// default (SeedOptions::bridge_islands).
   bool bridge_islands = false;
   /// discretized_boundary drops an isolated sliver only where its material's fraction is at
-  /// most this: dropped, the fraction becomes the cell's error, since no interface is left in
-  /// the cell for the evolution to move. 1% keeps the 2D slivers of solver output (a 2D
-  /// subcell is 4% of a cell at D = 5; dropping them left 4-6% errors on damBreak) and drops
-  /// most 3D ones (0.8% of a cell), whose islands would be spurious pieces.
+  /// most this (3D): dropped, the fraction becomes the cell's error, since no interface is left
+  /// in the cell for the evolution to move. 1.2% drops the 3D one-subcell slivers (0.8% of a
+  /// cell at D = 5), whose islands would be spurious pieces; keeping them made voronoi's
+  /// junction cells worse (largest cell error 4.1% -> 8.4%).
   double sliver_drop_limit = 0.012;
+  /// The same in 2D, where a subcell is 4% of a cell and the evolution holds and regrows the
+  /// slivers of solver output's smeared films (ActiveInterfaceOptions::keep_material_above_2d,
+  /// regrow_share_2d) until they reach their volumes: damBreak 96^2 at t = 0.6 s, E 0.018% ->
+  /// 0.0050% and largest cell error 1.16% -> 0.20% (with a limit of 1.2%, the cells of 1-1.2%
+  /// lost all of their water). Slivers of at most 1e-4 still go: keeping every one left letter-a
+  /// with a speck island (a corner clip of 6e-5).
+  double sliver_drop_limit_2d = 1e-4;
 };
 
 struct DiscreteBoundaryResult {
@@ -74,7 +81,7 @@ DiscreteBoundaryResult quench(Seed& seed, const DiscreteBoundaryOptions& options
 /// cell's other materials among its face neighbours (lower id on ties). Such a cell's counts then
 /// differ from subcell_counts by one subcell; the energy does not rise (a sliver has no like
 /// neighbour). A material found in no cell around is kept: it is a feature of its own; so is a
-/// sliver whose fraction is above options.sliver_drop_limit.
+/// sliver whose fraction is above options.sliver_drop_limit (2D: sliver_drop_limit_2d).
 DiscreteBoundaryResult discretized_boundary(const Problem& problem, Seed& seed,
                                             const DiscreteBoundaryOptions& options = {});
 

@@ -45,6 +45,9 @@ void check_options(const Problem& problem, const Reconstruction& mesh,
   require(o.subdivision_interval >= 1, "subdivision_interval must be >= 1");
   require(o.min_face_size >= 0 && o.min_quality >= 0, "min_face_size and min_quality must be >= 0");
   require(o.coarsening >= 0 && o.coarsen_after >= 0, "coarsening and coarsen_after must be >= 0");
+  require(o.keep_material_above >= 0 && o.keep_material_above_2d >= 0,
+          "the keep limits must be >= 0");
+  require(o.regrow_share_2d >= 0 && o.regrow_share_2d <= 1, "regrow_share_2d must be in [0, 1]");
 }
 
 }  // namespace

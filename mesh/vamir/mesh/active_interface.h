@@ -6,7 +6,8 @@
 // One update of control point p (section 5):
 //   F_int = d - p, d the mean of p's smoothing neighbours (interface_mesh.h: junction curves and
 //           domain-boundary lines smooth within themselves);
-//   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p, h_c its widths along the axes and *
+//   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p (in 2D, or a cell around where A is
+//           held but reduced to a trace: regrow_share_2d), h_c its widths along the axes and *
 //           the product per axis, eps the reconstructed minus the given fraction of A in c, n_A
 //           the mean of the unit normals of p's faces carrying A, each oriented into A, divided
 //           by its length (at least min_normal_length, below). The paper calls the force "the
@@ -135,6 +136,21 @@ struct ActiveInterfaceOptions {
   /// cell error 4.8% -> 1.9%). Smaller fractions may go: on voronoi, holding every corner clip
   /// blocked the junctions (largest cell error 4.8% -> 5.1%).
   double keep_material_above = 0.012;
+  /// The same in 2D, where every material is held: with slivers kept (DiscreteBoundaryOptions::
+  /// sliver_drop_limit_2d) and regrown (regrow_share_2d), the films of 0.1-1.2% that a limit of
+  /// 1.2% let go were the largest 2D errors left on solver output.
+  double keep_material_above_2d = 0;
+  /// A held material can still be reduced to a trace whose faces' vertices lie in the cells
+  /// around, where F_ext reads other cells' errors: nothing then regrows it. So where one of
+  /// the faces of p carrying A passes (at a quarter, half or three quarters of its length)
+  /// through another cell c' whose volume of A is short of its fraction by more than this share
+  /// of it, F_ext(A) takes c''s error when that asks for more of A than eps(c, A) does. 2D only
+  /// (0: off). damBreak 96^2 at t = 0.6 s, slivers kept and materials above 2e-4 held: E
+  /// 0.0074%, largest cell error 0.76%; with this and every material held: 0.0050% and 0.20%
+  /// (letter-a 0.0032% -> 0.0024%). In 3D it made voronoi's junction cells worse (largest cell
+  /// error 4.1% -> 4.6-6.1%, shares 0.1 and 0.5; the face centre only) although it helped the
+  /// 3D damBreak (E 0.22% -> 0.15%).
+  double regrow_share_2d = 0.5;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
   /// but by no less than this: the mean is short at tips, creases and junctions, where the
   /// unnormalized mean weakened the volume force (four-phase damBreak 96^2 at t = 0.5 s: largest

@@ -183,7 +183,7 @@ bool ActiveInterfaceState::apply_keeping_materials(std::uint32_t v, const Vec3& 
   for (const VolumeTouch& t : scratch.touched) {
     const double least = none * grid.cell_volume(t.cell);
     if (t.before > least && volume_of(volumes[t.cell], t.material) <= least &&
-        problem.fractions.of(t.cell, t.material) > options.keep_material_above) {
+        problem.fractions.of(t.cell, t.material) > keep_limit()) {
       apply(v, p, block);
       return false;
     }

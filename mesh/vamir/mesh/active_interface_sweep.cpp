@@ -57,10 +57,34 @@ Vec3 ActiveInterfaceState::external_force(std::uint32_t v, MaterialId material, 
   // 1 / min_normal_length where the faces nearly cancel (a fold).
   const double length = std::max(norm(n) / double(count), options.min_normal_length);
   const CellCoord cell = grid.coord(c);
-  const double scale = fraction_error(c, material) / (double(count) * length);
+  const double scale = volume_force_error(v, material, c) / (double(count) * length);
   Vec3 force;
   for (int a = 0; a < grid.dimension; ++a) force[a] = n[a] * grid.width(a, cell[a]) * scale;
   return force;
+}
+
+double ActiveInterfaceState::volume_force_error(std::uint32_t v, MaterialId material,
+                                                CellIndex c) const {
+  double error = fraction_error(c, material);
+  const double share = options.regrow_share_2d;
+  if (grid.dimension == 3 || share <= 0) return error;
+  // The faces' centres lie within v's 1-ring, inside the block grown by one cell: no other
+  // block of the colour changes these cells' volumes (active_interface.h, "Parallel updates").
+  for (const std::uint32_t f : topology.vertex_faces[v]) {
+    const Face& face = mesh.faces[f];
+    if (face.front == face.back || (face.front != material && face.back != material)) continue;
+    const Vec3& a = mesh.points[face.vertex[0]];
+    const Vec3& b = mesh.points[face.vertex[1]];
+    for (const double t : {0.25, 0.5, 0.75}) {
+      const CellIndex holder = grid.index(cell_holding(a + (b - a) * t));
+      if (holder == c) continue;
+      const double given = problem.fractions.of(holder, material);
+      if (given <= keep_limit()) continue;
+      const double starving = fraction_error(holder, material);
+      if (starving < -share * given) error = std::min(error, starving);
+    }
+  }
+  return error;
 }
 
 // One update of control point v (section 5): a random material, F, p' = p + F.

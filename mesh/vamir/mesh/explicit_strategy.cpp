@@ -71,7 +71,10 @@ ParameterList ExplicitStrategy::parameters() const {
           {"coarsen_after", o.coarsen_after},
           {"smoothing_sweeps", o.smoothing_sweeps},
           {"min_face_size", o.min_face_size},
-          {"min_quality", o.min_quality}};
+          {"min_quality", o.min_quality},
+          {"keep_material_above", o.keep_material_above},
+          {"keep_material_above_2d", o.keep_material_above_2d},
+          {"regrow_share_2d", o.regrow_share_2d}};
 }
 
 void register_explicit_strategy(StrategyRegistry& registry) {

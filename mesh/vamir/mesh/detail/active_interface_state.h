@@ -133,6 +133,11 @@ struct ActiveInterfaceState {
   double fraction_error(CellIndex c, MaterialId m) const {
     return volume_of(volumes[c], m) / grid.cell_volume(c) - problem.fractions.of(c, m);
   }
+  /// The fraction above which a material is held in a cell (ActiveInterfaceOptions::
+  /// keep_material_above, 2D: keep_material_above_2d).
+  double keep_limit() const {
+    return grid.dimension == 3 ? options.keep_material_above : options.keep_material_above_2d;
+  }
   /// The paper's E from the incremental volumes.
   double error() const;
   /// The incremental volumes in the metric's layout (entries of exactly 0 omitted).
@@ -197,6 +202,10 @@ struct ActiveInterfaceState {
   /// F_ext(A) = eps(c, A) (mean unit normal into A) with each component scaled by c's width
   /// along its axis, world units (see active_interface.h).
   Vec3 external_force(std::uint32_t v, MaterialId material, CellIndex c) const;
+  /// eps(c, A), or the error of a cell that a face of v carrying A passes through, where A is
+  /// held and short of its fraction by more than regrow_share_2d of it, when that is more
+  /// negative (ActiveInterfaceOptions::regrow_share_2d; 2D only).
+  double volume_force_error(std::uint32_t v, MaterialId material, CellIndex c) const;
   /// One update of control point v (section 5): a random material, F, p' = p + F. Returns
   /// whether v moved.
   bool update_vertex(std::uint32_t v, RandomStream& random, double alpha, double beta,
