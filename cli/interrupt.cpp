@@ -1,31 +1,51 @@
 #include "interrupt.h"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <thread>
+
+#include "vamir/output_transaction.h"
 
 namespace vamir::cli {
 namespace {
 
 CancelFlag interrupted{false};
-static_assert(CancelFlag::is_always_lock_free, "the flag is set from a signal handler");
+std::atomic<bool> flag_is_read{false};
 
-extern "C" void on_signal(int) {
-  if (interrupted.exchange(true)) _exit(130);
+[[noreturn]] void end_now() {
+  remove_temporary_outputs();
+  static constexpr char message[] = "vamir: interrupted; unfinished outputs removed\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, sizeof message - 1);
+  _exit(130);
+}
+
+void watch(sigset_t signals) {
+  for (;;) {
+    int signal = 0;
+    if (sigwait(&signals, &signal) != 0) continue;
+    if (flag_is_read.load() && !interrupted.exchange(true)) continue;
+    end_now();
+  }
 }
 
 }  // namespace
 
+void watch_interrupts() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current {};
+    if (sigaction(signal, nullptr, &current) == 0 && current.sa_handler != SIG_IGN)
+      sigaddset(&signals, signal);
+  }
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  std::thread(watch, signals).detach();
+}
+
 const CancelFlag* interrupt_flag() {
-  static const bool installed = [] {
-    struct sigaction action {};
-    action.sa_handler = on_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, nullptr);
-    sigaction(SIGTERM, &action, nullptr);
-    return true;
-  }();
-  (void)installed;
+  flag_is_read = true;
   return &interrupted;
 }
 

@@ -1,12 +1,21 @@
 #pragma once
-// Ctrl-C and SIGTERM as the facade's cancellation flag: the first signal sets the flag, so the
-// run stops at its next check (between sweeps) and exits 130 with no output written; a second
-// one ends the process at once.
+// Ctrl-C, SIGTERM and SIGHUP. The signals are blocked in every thread and taken by one watcher
+// thread, which may take locks: it removes the temporaries of unfinished outputs
+// (output_transaction.h) without racing a commit. A command that reads the cancellation flag
+// (interrupt_flag) stops at its next check (between sweeps, before its outputs are committed)
+// and exits 130 with no output written; a second signal, or any signal to a command that never
+// reads the flag, removes every temporary output and ends the process with 130 at once. SIGTERM
+// and SIGHUP exit 130 too, so that a caller sees one code for "interrupted".
 #include "vamir/strategy/strategy.h"
 
 namespace vamir::cli {
 
-/// The flag, with the handlers of SIGINT and SIGTERM installed on the first call.
+/// Blocks SIGINT, SIGTERM and SIGHUP (those not ignored by the parent, as under nohup) and starts
+/// the watcher. Call first in main, before any other thread exists, so that every thread
+/// inherits the blocked signals.
+void watch_interrupts();
+
+/// The flag the first signal sets, for commands that check it; the call says the command does.
 const CancelFlag* interrupt_flag();
 
 }  // namespace vamir::cli

@@ -1,13 +1,16 @@
 // The `vamir` command. Exit codes: 0 success, 1 bad input data or files, 2 bad usage, 130
-// interrupted (Ctrl-C).
+// interrupted (Ctrl-C, SIGTERM, SIGHUP: interrupt.h).
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "commands.h"
+#include "interrupt.h"
 #include "vamir/error.h"
 
 int main(int argc, char** argv) {
+  vamir::cli::watch_interrupts();
   CLI::App app{
       "vamir: smooth, volume-accurate multi-material interface reconstruction from cell volume "
       "fractions"};
@@ -42,6 +45,10 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const vamir::InputError& e) {
     std::cerr << "vamir: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A file operation not wrapped by the writers: the path and the system's reason, one line.
+    std::cerr << "vamir: error: " << e.path1().string() << ": " << e.code().message() << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "vamir: error: " << e.what() << "\n";

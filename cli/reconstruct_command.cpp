@@ -18,7 +18,7 @@
 #include "report.h"
 #include "series.h"
 #include "vamir/analysis/split_regions.h"
-#include "vamir/atomic_file.h"
+#include "vamir/output_transaction.h"
 #include "vamir/error.h"
 #include "vamir/vamir.h"
 
@@ -56,6 +56,13 @@ void check_outputs(const ReconstructArguments& args) {
     analysis::region_format_from_name(args.split_format);
     check_output_directory("--split-regions", args.split_directory);
   }
+  std::vector<NamedPath> inputs;
+  for (const std::string& input : args.inputs) inputs.push_back({"the input", input});
+  check_distinct_paths(inputs, {{"-o", args.output},
+                                {"--report", args.report},
+                                {"--trace", args.trace},
+                                {"--save-levelsets", args.save_levelsets},
+                                {"--split-regions", args.split_directory}});
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -64,7 +71,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   check_outputs(args);
-  const StrategyRegistry registry = default_registry({.save_levelsets = args.save_levelsets});
+  // Every output is written under a temporary name and renamed into place only once all of them
+  // are complete (output_transaction.h): a failure or a signal leaves the earlier files.
+  OutputTransaction outputs;
+  const std::string levelsets =
+      args.save_levelsets.empty() ? "" : outputs.file(args.save_levelsets);
+  const StrategyRegistry registry = default_registry({.save_levelsets = levelsets});
   ReconstructOptions options = evolution_options(args.evolution, cmd);
   options.strategy = args.strategy;
   options.registry = &registry;
@@ -83,17 +95,16 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   const ReconstructResult result = reconstruct(problem, options);
   progress.finish();
 
-  // The region surfaces first: a region that cannot be split fails before any file is written.
   start = std::chrono::steady_clock::now();
   throw_if_cancelled(options.cancel);
   if (!args.split_directory.empty()) {
     analysis::SplitOptions split;
     split.format = analysis::region_format_from_name(args.split_format);
-    analysis::split_regions(result.reconstruction, args.split_directory, split);
+    analysis::split_regions(result.reconstruction, outputs.directory(args.split_directory), split);
   }
   throw_if_cancelled(options.cancel);
-  write_result(problem, result, args.output, args.result_file);
-  if (!args.trace.empty()) write_trace(result.trace, args.trace);
+  write_result(problem, result, outputs.file(args.output), args.result_file);
+  if (!args.trace.empty()) write_trace(result.trace, outputs.file(args.trace));
   const double write_seconds = seconds_since(start);
 
   if (!args.report.empty()) {
@@ -102,9 +113,9 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
     report["output"] = args.output;
     report["seconds"]["read"] = read_seconds;
     report["seconds"]["write"] = write_seconds;
-    write_atomically(args.report,
-                     [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
+    outputs.write(args.report, [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
   }
+  outputs.commit(options.cancel);
   const Score& s = result.score;
   std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
             << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed

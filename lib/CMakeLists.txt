@@ -5,6 +5,7 @@
 # Grid, fractions, problem, validation, the plain Reconstruction, atomic output.
 add_library(vamir_model STATIC
   vamir/atomic_file.cpp
+  vamir/output_transaction.cpp
   vamir/box_lattice.cpp
   vamir/fractions.cpp
   vamir/grid.cpp

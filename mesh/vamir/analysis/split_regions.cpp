@@ -5,6 +5,7 @@
 #include <set>
 
 #include "vamir/error.h"
+#include "vamir/output_transaction.h"
 
 namespace vamir::analysis {
 namespace {
@@ -66,17 +67,18 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
         {m,
          (std::filesystem::path(directory) / (name + "." + region_format_extension(options.format))).string()});
   }
-  // Every surface first: a region that is not closed fails the call before the directory or any
-  // file is made.
+  // Every surface first: a region that is not closed fails the call before any file is made.
+  // The files are then gathered in a temporary directory and put in place together.
   std::vector<SurfaceMesh> surfaces;
   for (const RegionFile& f : files) surfaces.push_back(region_surface(reconstruction, f.material));
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec) throw InputError(directory + ": cannot create the directory (" + ec.message() + ")");
+  OutputTransaction outputs;
+  const std::filesystem::path staged = outputs.directory(directory);
   SurfaceWriteOptions write;
   write.encoding = options.encoding;
   for (std::size_t i = 0; i < files.size(); ++i)
-    write_region_surface(surfaces[i], files[i].path, write);
+    write_region_surface(surfaces[i],
+                         (staged / std::filesystem::path(files[i].path).filename()).string(), write);
+  outputs.commit();
   return files;
 }
 

@@ -27,12 +27,14 @@ struct RegionFile {
 std::string region_file_stem(const Reconstruction& reconstruction, MaterialId m);
 
 /// Writes the closed, outward-oriented surface of every material that has faces (region_surface)
-/// into `directory` (created when missing) through write_region_surface, so each file is written
-/// to a temporary name and renamed. A file is named region_file_stem plus the format's extension. Every surface is built before the
-/// first file is written. Returns the files in material order.
+/// into `directory` through write_region_surface, as one transaction (output_transaction.h): the
+/// files are gathered in a temporary directory and put in place together, so a failure leaves
+/// no file and no new directory. `directory` is created when missing (its parent must exist). A
+/// file is named region_file_stem plus the format's extension. Every surface is built before
+/// the first file is written. Returns the files in material order.
 /// \throw UsageError when the reconstruction is not 3D, or two materials' file names coincide.
-/// \throw InputError when a region is not closed (region_surface), the directory cannot be made,
-/// or a file cannot be written.
+/// \throw InputError when a region is not closed (region_surface), `directory` is not a
+/// directory or cannot be made, or a file cannot be written or put in place.
 std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
                                       const std::string& directory,
                                       const SplitOptions& options = {});
