@@ -14,11 +14,13 @@
 #include "evolution_options.h"
 #include "input.h"
 #include "interrupt.h"
+#include "output_paths.h"
 #include "compare_table.h"
 #include "report.h"
 #include "vamir/api/registry.h"
 #include "vamir/strategy/compare.h"
 #include "vamir/error.h"
+#include "vamir/output_transaction.h"
 #include "vamir/io/fraction_io.h"
 #include "vamir/picture/chart.h"
 #include "vamir/picture/picture.h"
@@ -64,31 +66,40 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
   return j;
 }
 
-void write_plot(const Comparison& c, const CompareArguments& args) {
+void write_plot(const Comparison& c, const CompareArguments& args, OutputTransaction& outputs) {
   std::vector<ChartBar> bars;
   for (const ComparisonRow& row : c.rows) bars.push_back({row.strategy, row.score.e_mixed});
   ChartOptions options;
   options.title =
       "E per method (log scale): " + std::filesystem::path(args.input).filename().string();
   options.y_label = "E";
-  write_png(log_bar_chart(bars, options), args.plot);
+  write_png(log_bar_chart(bars, options), outputs.file(args.plot));
 }
 
-void write_renders(const Problem& problem, const Comparison& c, const CompareArguments& args) {
-  std::filesystem::create_directories(args.render);
+void write_renders(const Problem& problem, const Comparison& c, const CompareArguments& args,
+                   OutputTransaction& outputs) {
+  const std::filesystem::path directory = outputs.directory(args.render);
   std::vector<std::pair<std::string, Image>> strip;
   for (const ComparisonRow& row : c.rows) {
     const Image image = render_2d(problem, row.reconstruction);
-    write_png(image, (std::filesystem::path(args.render) / (row.strategy + ".png")).string());
+    write_png(image, (directory / (row.strategy + ".png")).string());
     strip.emplace_back(row.strategy, image);
   }
-  write_png(labelled_strip(strip), (std::filesystem::path(args.render) / "compare.png").string());
+  write_png(labelled_strip(strip), (directory / "compare.png").string());
+}
+
+void check_outputs(const CompareArguments& args) {
+  if (!args.plot.empty() && lower_extension(args.plot) != ".png")
+    throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
+  if (!args.plot.empty()) check_output_file("--plot", args.plot);
+  if (!args.render.empty()) check_output_directory("--render", args.render);
+  check_distinct_paths({{"the input", args.input}},
+                       {{"--plot", args.plot}, {"--render", args.render}});
 }
 
 void run_compare(CompareArguments& args, const CLI::App& cmd) {
   const ReconstructOptions run = evolution_options(args.evolution, cmd);
-  if (!args.plot.empty() && lower_extension(args.plot) != ".png")
-    throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
+  check_outputs(args);
   const StrategyRegistry registry = default_registry();
 
   const Problem problem = read_problem(args.input, args.input_options);
@@ -107,12 +118,15 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
     };
   const Comparison comparison = compare_strategies(problem, registry, options);
 
+  // The chart and the pictures as one transaction (output_transaction.h).
+  OutputTransaction outputs;
+  if (!args.plot.empty()) write_plot(comparison, args, outputs);
+  if (!args.render.empty()) write_renders(problem, comparison, args, outputs);
+  outputs.commit(options.cancel);
   if (args.json)
     std::cout << std::setw(2) << comparison_json(problem, comparison, args) << "\n";
   else
     print_comparison_table(std::cout, comparison, args.input);
-  if (!args.plot.empty()) write_plot(comparison, args);
-  if (!args.render.empty()) write_renders(problem, comparison, args);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ void run_convert(const ConvertArguments& args) {
   write.format = format_from_name(args.format);
   write.layout = layout_from_name(args.layout);
   check_output_file("-o", args.output);
+  check_distinct_paths({{"the input", args.input}}, {{"-o", args.output}});
   write_problem(read_problem(args.input, args.input_options), args.output, write);
 }
 

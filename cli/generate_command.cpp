@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "input.h"
 #include "vamir/cases/cases.h"
 #include "vamir/cases/surface_fractions.h"
@@ -86,6 +87,10 @@ void run_generate(const GenerateArguments& args) {
   if (mesh == args.surfaces.empty())
     throw UsageError(mesh ? "generate mesh needs at least one --from SURFACE"
                           : "--from is only for generate mesh");
+  check_output_file("-o", args.output);
+  std::vector<NamedPath> inputs;
+  for (const std::string& surface : args.surfaces) inputs.push_back({"--from", surface});
+  check_distinct_paths(inputs, {{"-o", args.output}});
   const Problem problem = mesh ? surface_case(args) : generate_case(args.name, args.options);
   WriteOptions write;
   write.format = format_from_name(args.format);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "output_paths.h"
 #include "vamir/error.h"
 #include "vamir/picture/plot.h"
 
@@ -27,6 +28,10 @@ std::string spaced(std::string label) {
 void run_plot(PlotArguments args) {
   if (std::filesystem::path(args.output).extension() != ".png")
     throw UsageError("-o " + args.output + ": plot writes PNG pictures (.png)");
+  check_output_file("-o", args.output);
+  std::vector<NamedPath> inputs;
+  for (const std::string& trace : args.traces) inputs.push_back({"the trace", trace});
+  check_distinct_paths(inputs, {{"-o", args.output}});
   std::vector<PlotSeries> series;
   for (const std::string& trace : args.traces)
     for (PlotSeries& s : read_trace(trace)) {

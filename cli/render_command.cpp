@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "input.h"
+#include "output_paths.h"
 #include "vamir/error.h"
 #include "vamir/meshio/field_interpolation.h"
 #include "vamir/picture/fraction_picture.h"
@@ -91,6 +92,9 @@ Image render_mesh_3d(const RenderArguments& args, const ReconstructionFile& file
 void run_render(const RenderArguments& args) {
   if (lower_extension(args.output) != ".png")
     throw UsageError("-o " + args.output + ": render writes PNG pictures (.png)");
+  check_output_file("-o", args.output);
+  check_distinct_paths({{"the input", args.input}, {"--fractions", args.fractions}},
+                       {{"-o", args.output}});
   Image image;
   if (is_reconstruction_file(args.input)) {
     const ReconstructionFile file = read_reconstruction_file(args.input);

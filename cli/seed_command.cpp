@@ -6,10 +6,12 @@
 
 #include "commands.h"
 #include "input.h"
+#include "output_paths.h"
 #include "report.h"
 #include "vamir/analysis/split_regions.h"
 #include "vamir/stopwatch.h"
 #include "vamir/error.h"
+#include "vamir/output_transaction.h"
 #include "vamir/io/fraction_io.h"
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/topology/seed_mesh.h"
@@ -33,18 +35,25 @@ struct Timings {
   double read = 0, seed = 0, mesh = 0, write = 0;
 };
 
-// Writes every material's closed surface to PREFIX<material>.<format>; returns their components,
-// by material id.
+// Writes every material's closed surface to PREFIX<material>.<format> in `outputs`; returns their
+// components, by material id.
 std::vector<analysis::RegionComponents> write_surfaces(const SeedArguments& args,
-                                                       const Reconstruction& mesh) {
+                                                       const Reconstruction& mesh,
+                                                       OutputTransaction& outputs) {
   std::vector<analysis::RegionComponents> components;
+  std::vector<MaterialId> written;
+  std::vector<NamedPath> paths{{"-o", args.output}};
   for (MaterialId m = 0; m < MaterialId(mesh.materials.size()); ++m) {
     components.push_back(analysis::region_components(mesh, m));
     if (components.back().surface_components == 0) continue;
-    const std::string path =
-        args.surfaces + analysis::region_file_stem(mesh, m) + "." + args.surface_format;
-    analysis::write_region_surface(analysis::region_surface(mesh, m), path);
+    written.push_back(m);
+    paths.push_back({"--surfaces", args.surfaces + analysis::region_file_stem(mesh, m) + "." +
+                                       args.surface_format});
   }
+  check_distinct_paths({{"the input", args.input}}, paths);
+  for (std::size_t i = 0; i < written.size(); ++i)
+    analysis::write_region_surface(analysis::region_surface(mesh, written[i]),
+                                   outputs.file(paths[i + 1].path));
   return components;
 }
 
@@ -101,6 +110,9 @@ void check_output(const std::string& path) {
 
 void run_seed(const SeedArguments& args) {
   check_output(args.output);
+  check_output_file("-o", args.output);
+  if (!args.surfaces.empty()) check_output_file("--surfaces", args.surfaces + "material");
+  check_distinct_paths({{"the input", args.input}}, {{"-o", args.output}});
   Stopwatch clock;
   Timings t;
   const Problem problem = read_problem(args.input, args.input_options);
@@ -112,9 +124,12 @@ void run_seed(const SeedArguments& args) {
   Reconstruction mesh = seed_mesh(labels);
   mesh.materials = problem.materials;
   t.mesh = clock.lap();
-  write_reconstruction(mesh, args.output);
+  // The mesh and the surfaces as one transaction (output_transaction.h).
+  OutputTransaction outputs;
+  write_reconstruction(mesh, outputs.file(args.output));
   std::vector<analysis::RegionComponents> components;
-  if (!args.surfaces.empty()) components = write_surfaces(args, mesh);
+  if (!args.surfaces.empty()) components = write_surfaces(args, mesh, outputs);
+  outputs.commit();
   t.write = clock.lap();
   if (args.json)
     std::cout << std::setw(2) << seed_json(labels, mesh, components, t) << "\n";

@@ -10,6 +10,7 @@ function(vamir_test name)
 endfunction()
 
 vamir_test(model_test vamir::vamir)
+vamir_test(output_transaction_test vamir::vamir)
 vamir_test(cases_test vamir::vamir)
 vamir_test(surface_fractions_test vamir::vamir)
 vamir_test(case_table_test vamir::vamir)
