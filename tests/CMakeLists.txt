@@ -61,6 +61,8 @@ set_tests_properties(cli_openfoam_test PROPERTIES LABELS e2e TIMEOUT 600)
 
 add_test(NAME cli_interrupt_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_interrupt_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_outputs_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_outputs_test PROPERTIES LABELS e2e TIMEOUT 900)
 
 # The layout rules of docs/ARCHITECTURE.md on the source tree.
 add_test(NAME layout_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.py)
