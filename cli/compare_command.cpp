@@ -11,20 +11,20 @@
 #include <sstream>
 
 #include "commands.h"
+#include "compare_table.h"
 #include "evolution_options.h"
 #include "input.h"
 #include "interrupt.h"
 #include "output_paths.h"
-#include "compare_table.h"
 #include "report.h"
+#include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/registry.h"
-#include "vamir/strategy/compare.h"
 #include "vamir/error.h"
-#include "vamir/output_transaction.h"
 #include "vamir/io/fraction_io.h"
+#include "vamir/output_transaction.h"
 #include "vamir/picture/chart.h"
 #include "vamir/picture/picture.h"
-#include "vamir/analysis/region_surfaces.h"
+#include "vamir/strategy/compare.h"
 
 namespace vamir::cli {
 namespace {
@@ -59,7 +59,8 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
     r["iterations"] = row.iterations;
     // Topology beside the volumes: connected pieces of every material's region (region_components).
     for (MaterialId m = 0; m < problem.material_count(); ++m)
-      r["materials"][m]["components"] = analysis::region_components(row.reconstruction, m).solid_components;
+      r["materials"][m]["components"] =
+          analysis::region_components(row.reconstruction, m).solid_components;
     for (const auto& [name, value] : row.parameters) r["parameters"][name] = value;
     j["strategies"].push_back(r);
   }

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "commands.h"
-#include "output_paths.h"
 #include "input.h"
+#include "output_paths.h"
 #include "vamir/cases/cases.h"
 #include "vamir/cases/surface_fractions.h"
 #include "vamir/error.h"

@@ -56,9 +56,8 @@ void check_distinct_paths(const std::vector<NamedPath>& inputs,
                          in.path + "; an output must not replace an input");
     for (std::size_t j = 0; j < i; ++j)
       if (!outputs[j].path.empty() && same_file(out.path, outputs[j].path))
-        throw UsageError(out.option + " " + out.path + " is the same file as " +
-                         outputs[j].option + " " + outputs[j].path +
-                         "; give every output its own name");
+        throw UsageError(out.option + " " + out.path + " is the same file as " + outputs[j].option +
+                         " " + outputs[j].path + "; give every output its own name");
   }
 }
 

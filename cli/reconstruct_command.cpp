@@ -18,8 +18,8 @@
 #include "report.h"
 #include "series.h"
 #include "vamir/analysis/split_regions.h"
-#include "vamir/output_transaction.h"
 #include "vamir/error.h"
+#include "vamir/output_transaction.h"
 #include "vamir/vamir.h"
 
 namespace vamir::cli {

@@ -11,12 +11,12 @@
 #include "output_paths.h"
 #include "vamir/error.h"
 #include "vamir/meshio/field_interpolation.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
 #include "vamir/picture/fraction_picture.h"
 #include "vamir/picture/mesh_picture.h"
 #include "vamir/picture/picture.h"
 #include "vamir/picture/render3d.h"
-#include "vamir/meshio/reconstruction_io.h"
-#include "vamir/metric/score.h"
 
 namespace vamir::cli {
 namespace {
@@ -42,7 +42,8 @@ bool error_colour(const RenderArguments& args) { return args.color == "error"; }
 // the scale given (pictures compared side by side need one scale).
 double print_error_scale(const RenderArguments& args, const std::vector<double>& values) {
   if (args.error_scale_percent > 0) {
-    std::cout << "colour scale: blue 0 to red " << args.error_scale_percent << "% (--error-scale)\n";
+    std::cout << "colour scale: blue 0 to red " << args.error_scale_percent
+              << "% (--error-scale)\n";
     return args.error_scale_percent / 100;
   }
   const double largest = values.empty() ? 0 : *std::max_element(values.begin(), values.end());

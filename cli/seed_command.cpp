@@ -8,15 +8,15 @@
 #include "input.h"
 #include "output_paths.h"
 #include "report.h"
-#include "vamir/analysis/split_regions.h"
-#include "vamir/stopwatch.h"
-#include "vamir/error.h"
-#include "vamir/output_transaction.h"
-#include "vamir/io/fraction_io.h"
 #include "vamir/analysis/region_surfaces.h"
-#include "vamir/topology/seed_mesh.h"
+#include "vamir/analysis/split_regions.h"
+#include "vamir/error.h"
+#include "vamir/io/fraction_io.h"
 #include "vamir/meshio/reconstruction_io.h"
+#include "vamir/output_transaction.h"
+#include "vamir/stopwatch.h"
 #include "vamir/topology/seed.h"
+#include "vamir/topology/seed_mesh.h"
 
 namespace vamir::cli {
 namespace {
@@ -60,7 +60,8 @@ std::vector<analysis::RegionComponents> write_surfaces(const SeedArguments& args
 double share(CellIndex part, CellIndex whole) { return whole > 0 ? double(part) / whole : 0.0; }
 
 nlohmann::json seed_json(const Seed& seed, const Reconstruction& mesh,
-                         const std::vector<analysis::RegionComponents>& components, const Timings& t) {
+                         const std::vector<analysis::RegionComponents>& components,
+                         const Timings& t) {
   const SeedStatistics& s = seed.statistics;
   nlohmann::json j = seed_statistics_json(seed.subdivisions, s);
   j["cells"] = seed.grid.cell_count();

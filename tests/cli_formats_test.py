@@ -33,7 +33,7 @@ def info(path):
 
 class Temp(TempDirTest):
     def leftovers(self):
-        return sorted(n for n in os.listdir(self.dir) if ".tmp" in n)
+        return sorted(n for n in os.listdir(self.dir) if ".vamir-" in n or ".tmp" in n)
 
 
 class Inputs(Temp):

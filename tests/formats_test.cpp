@@ -538,7 +538,8 @@ TEST_F(Formats, SplitRegionsScoreBackToTheSameNumbers) {
     for (int m = 0; m < 3; ++m)
       EXPECT_NEAR(back.materials[m].reconstructed, original.materials[m].reconstructed, tolerance);
     for (const auto& entry : fs::directory_iterator(dir))
-      EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
+      EXPECT_EQ(entry.path().filename().string().find(".vamir-"), std::string::npos)
+          << entry.path();
   }
   EXPECT_THROW(split_regions(Reconstruction{2, {}, {}, {}}, path("flat")), UsageError);
 }

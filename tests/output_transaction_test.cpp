@@ -37,7 +37,8 @@ class OutputTransactionTest : public ::testing::Test {
   /// The names in the directory (not recursive).
   std::set<std::string> names(const fs::path& directory) const {
     std::set<std::string> out;
-    for (const auto& e : fs::directory_iterator(directory)) out.insert(e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(directory))
+      out.insert(e.path().filename().string());
     return out;
   }
   std::set<std::string> names() const { return names(dir_); }

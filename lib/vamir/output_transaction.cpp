@@ -242,8 +242,7 @@ std::string OutputTransaction::directory(const std::string& target) {
   const bool exists = ::stat(target.c_str(), &st) == 0;
   if (!exists && errno != ENOENT)
     throw InputError(target + ": cannot use the directory (" + system_reason(errno) + ")");
-  if (exists && !S_ISDIR(st.st_mode))
-    throw InputError(target + ": exists and is not a directory");
+  if (exists && !S_ISDIR(st.st_mode)) throw InputError(target + ": exists and is not a directory");
   // A new directory is made beside its name and renamed at commit; files for an existing one
   // are gathered inside it, on the same filesystem as their final names.
   const std::string parent = exists ? target : directory_of(target);
@@ -286,7 +285,7 @@ void OutputTransaction::commit(const std::atomic<bool>* cancel) {
     }
   remove_backups(r, moves);
   for (const Staged& s : staged_) {
-    if (s.kind == Kind::merged_directory) ::rmdir(s.from.c_str());
+    if (s.kind == Kind::merged_directory) remove_temporary(s.from, true);
     unlist(r, s.from);
   }
   staged_.clear();

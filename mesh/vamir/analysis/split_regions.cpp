@@ -63,9 +63,9 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
     if (!names.insert(name).second)
       throw UsageError("two materials would both be written to " + name + "." +
                        region_format_extension(options.format) + "; rename one of them");
-    files.push_back(
-        {m,
-         (std::filesystem::path(directory) / (name + "." + region_format_extension(options.format))).string()});
+    files.push_back({m, (std::filesystem::path(directory) /
+                         (name + "." + region_format_extension(options.format)))
+                            .string()});
   }
   // Every surface first: a region that is not closed fails the call before any file is made.
   // The files are then gathered in a temporary directory and put in place together.
@@ -76,8 +76,8 @@ std::vector<RegionFile> split_regions(const Reconstruction& reconstruction,
   SurfaceWriteOptions write;
   write.encoding = options.encoding;
   for (std::size_t i = 0; i < files.size(); ++i)
-    write_region_surface(surfaces[i],
-                         (staged / std::filesystem::path(files[i].path).filename()).string(), write);
+    write_region_surface(
+        surfaces[i], (staged / std::filesystem::path(files[i].path).filename()).string(), write);
   outputs.commit();
   return files;
 }
