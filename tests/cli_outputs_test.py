@@ -210,6 +210,22 @@ class Outputs(TempDirTest):
         self.expect_one_line_error(r, 1, "report.json")
         self.assertEqual(snapshot(out_dir), before, "no mesh, no regions, no trace changed")
 
+    def test_saved_level_sets_are_part_of_the_transaction(self):
+        case = self.path("in.vtk")
+        self.assertEqual(run("generate", "letter-a", "-o", case).returncode, 0)
+        locked = self.path("locked")
+        os.makedirs(locked)
+        self.make_immutable(locked)
+        args = ["reconstruct", case, "--strategy", "levelset", "--max-sweeps", "2",
+                "-o", self.path("out.vtp"), "--save-levelsets", self.path("levels.vdb")]
+        r = run(*args, "--report", os.path.join(locked, "report.json"))
+        self.expect_one_line_error(r, 1, "report.json")
+        self.assertEqual(sorted(os.listdir(self.dir)), ["in.vtk", "locked"])
+        r = run(*args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(sorted(os.listdir(self.dir)), ["in.vtk", "levels.vdb", "locked", "out.vtp"])
+        self.assertGreater(os.path.getsize(self.path("levels.vdb")), 0)
+
     def test_a_rename_onto_an_immutable_file_undoes_the_others(self):
         out_dir = self.with_earlier_results("out")
         report = os.path.join(out_dir, "report.json")
