@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <string>
 #include <thread>
 
 #include "vamir/output_transaction.h"
@@ -13,11 +14,11 @@ namespace {
 
 CancelFlag interrupted{false};
 std::atomic<bool> flag_is_read{false};
+std::atomic<bool> printed{false};
 
 [[noreturn]] void end_now() {
   remove_temporary_outputs();
-  static constexpr char message[] = "vamir: interrupted; unfinished outputs removed\n";
-  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, sizeof message - 1);
+  print_interrupted("unfinished outputs removed");
   _exit(130);
 }
 
@@ -47,6 +48,12 @@ void watch_interrupts() {
 const CancelFlag* interrupt_flag() {
   flag_is_read = true;
   return &interrupted;
+}
+
+void print_interrupted(const char* consequence) {
+  if (printed.exchange(true)) return;
+  const std::string line = std::string("vamir: interrupted; ") + consequence + "\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, line.data(), line.size());
 }
 
 }  // namespace vamir::cli

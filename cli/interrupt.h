@@ -18,4 +18,8 @@ void watch_interrupts();
 /// The flag the first signal sets, for commands that check it; the call says the command does.
 const CancelFlag* interrupt_flag();
 
+/// Prints "vamir: interrupted; " and `consequence` as the one line on stderr, once per process
+/// (the watcher and a command stopping at its check may both get there).
+void print_interrupted(const char* consequence);
+
 }  // namespace vamir::cli

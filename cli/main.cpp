@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     std::cerr << "vamir: error: " << e.what() << " (see vamir --help)\n";
     return 2;
   } catch (const vamir::Cancelled&) {
-    std::cerr << "vamir: interrupted; no output written\n";
+    vamir::cli::print_interrupted("no output written");
     return 130;
   } catch (const vamir::UsageError& e) {
     std::cerr << "vamir: error: " << e.what() << "\n";

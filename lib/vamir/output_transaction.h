@@ -27,7 +27,7 @@ class OutputTransaction {
   /// by path (directly or through write_atomically); commit renames it onto `target`, replacing
   /// a file or symlink there (never writing through the symlink).
   /// \throw InputError naming `target` when the file cannot be created (no such directory, no
-  /// permission, a name too long), or the process is ending on a signal.
+  /// permission, a name too long); Cancelled when the process is ending on a signal.
   std::string file(const std::string& target);
 
   /// Writes `write`'s bytes to file(target) through a stream. \throw InputError as file(), or
@@ -38,14 +38,14 @@ class OutputTransaction {
   /// when it does not exist (commit renames the directory into place), inside it when it does
   /// (commit moves each file into `target`, replacing files of the same names).
   /// \throw InputError naming `target` when it exists and is not a directory, or the temporary
-  /// directory cannot be made.
+  /// directory cannot be made; Cancelled when the process is ending on a signal.
   std::string directory(const std::string& target);
 
   /// Renames every output into place, in the order they were staged, with the signal cleanup
   /// (remove_temporary_outputs) held off until it is done. When `cancel` is set, nothing is
   /// renamed. When a rename fails, those already made are undone (a replaced file is restored
   /// from a hard link taken before, where the filesystem allows one) and the temporaries removed.
-  /// \throw Cancelled when `cancel` is set; InputError naming the target and the reason when a
+  /// \throw Cancelled when `cancel` is set or the process is ending on a signal; InputError naming the target and the reason when a
   /// rename fails; std::logic_error when called twice.
   void commit(const std::atomic<bool>* cancel = nullptr);
 
