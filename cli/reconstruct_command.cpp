@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "evolution_options.h"
@@ -69,11 +70,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
+/// Writes every output of one reconstruction into `outputs`, which the caller commits (with a
+/// series' collection); returns the one-line summary to print once committed.
+std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd,
+                            OutputTransaction& outputs) {
   check_outputs(args);
-  // Every output is written under a temporary name and renamed into place only once all of them
-  // are complete (output_transaction.h): a failure or a signal leaves the earlier files.
-  OutputTransaction outputs;
   const std::string levelsets =
       args.save_levelsets.empty() ? "" : outputs.file(args.save_levelsets);
   const StrategyRegistry registry = default_registry({.save_levelsets = levelsets});
@@ -115,11 +116,12 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
     report["seconds"]["write"] = write_seconds;
     outputs.write(args.report, [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
   }
-  outputs.commit(options.cancel);
   const Score& s = result.score;
-  std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
-            << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
-            << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  std::ostringstream summary;
+  summary << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
+          << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
+          << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  return summary.str();
 }
 
 /// One reconstruction, or one per step of a series (series.h).
@@ -127,15 +129,21 @@ void run_reconstruct(const ReconstructArguments& args, const CLI::App& cmd) {
   if (!is_series(args.inputs, args.input_options)) {
     ReconstructArguments one = args;
     one.input = args.inputs.front();
-    return reconstruct_one(one, cmd);
+    // Every output is written under a temporary name and renamed into place only once all of
+    // them are complete (output_transaction.h): a failure or a signal leaves the earlier files.
+    OutputTransaction outputs;
+    const std::string summary = reconstruct_one(one, cmd, outputs);
+    outputs.commit(interrupt_flag());
+    std::cout << summary;
+    return;
   }
   run_series(args.inputs, args.input_options, {"", args.output, args.report, args.trace},
-             [&](const SeriesInput& input, const SeriesStep& step) {
+             [&](const SeriesInput& input, const SeriesStep& step, OutputTransaction& outputs) {
                ReconstructArguments one = args;
                one.input = input.path;
                one.input_options = input.options;
                one.output = step.output, one.report = step.report, one.trace = step.trace;
-               reconstruct_one(one, cmd);
+               return reconstruct_one(one, cmd, outputs);
              });
 }
 

@@ -1,11 +1,12 @@
 #include "series.h"
 
 #include <filesystem>
+#include <iostream>
 #include <ostream>
 #include <utility>
 #include <vector>
 
-#include "vamir/atomic_file.h"
+#include "interrupt.h"
 #include "vamir/error.h"
 
 namespace vamir::cli {
@@ -36,9 +37,10 @@ std::string escape(const std::string& text) {
 /// ParaView's collection format (VTKFile type="Collection"): one DataSet per time, the file
 /// relative to the collection.
 void write_collection(const std::string& path,
-                      const std::vector<std::pair<std::string, std::string>>& steps) {
+                      const std::vector<std::pair<std::string, std::string>>& steps,
+                      OutputTransaction& outputs) {
   const std::filesystem::path base = std::filesystem::path(path).parent_path();
-  write_atomically(path, [&](std::ostream& out) {
+  outputs.write(path, [&](std::ostream& out) {
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
         << "  <Collection>\n";
     for (const auto& [time, file] : steps)
@@ -67,9 +69,9 @@ std::string collection_path(const std::string& output_pattern) {
   return (path.parent_path() / (stem + ".pvd")).string();
 }
 
-void run_series(const std::vector<std::string>& inputs, const ReadOptions& options,
-                const SeriesStep& patterns,
-                FunctionRef<void(const SeriesInput&, const SeriesStep&)> step) {
+void run_series(
+    const std::vector<std::string>& inputs, const ReadOptions& options, const SeriesStep& patterns,
+    FunctionRef<std::string(const SeriesInput&, const SeriesStep&, OutputTransaction&)> step) {
   check_pattern("-o", patterns.output);
   check_pattern("--report", patterns.report);
   check_pattern("--trace", patterns.trace);
@@ -85,13 +87,17 @@ void run_series(const std::vector<std::string>& inputs, const ReadOptions& optio
     const SeriesStep one{time, with_time(patterns.output, time),
                          patterns.report.empty() ? "" : with_time(patterns.report, time),
                          patterns.trace.empty() ? "" : with_time(patterns.trace, time)};
+    OutputTransaction outputs;
+    std::string summary;
     try {
-      step(input, one);
+      summary = step(input, one, outputs);
+      finished.emplace_back(time, one.output);
+      write_collection(collection, finished, outputs);
+      outputs.commit(interrupt_flag());
     } catch (const InputError& e) {
       throw InputError("time " + time + ": " + e.what());
     }
-    finished.emplace_back(time, one.output);
-    write_collection(collection, finished);
+    std::cout << summary;
   }
 }
 

@@ -226,6 +226,24 @@ class Outputs(TempDirTest):
         self.assertEqual(sorted(os.listdir(self.dir)), ["in.vtk", "levels.vdb", "locked", "out.vtp"])
         self.assertGreater(os.path.getsize(self.path("levels.vdb")), 0)
 
+    def test_a_series_step_that_fails_leaves_no_output_of_it_and_the_collection_before_it(self):
+        first, second = self.path("a.vtk"), self.path("b.vtk")
+        self.assertEqual(run("generate", "letter-a", "-o", first).returncode, 0)
+        self.assertEqual(run("generate", "junction", "-o", second).returncode, 0)
+        # The second step's report cannot replace an immutable file: its commit fails.
+        with open(self.path("r_1.json"), "w") as f:
+            f.write("fixed\n")
+        self.make_immutable(self.path("r_1.json"))
+        r = run("reconstruct", first, second, "--strategy", "plic",
+                "-o", self.path("out_{time}.vtp"), "--report", self.path("r_{time}.json"))
+        self.expect_one_line_error(r, 1, "r_1.json")
+        self.assertEqual(sorted(os.listdir(self.dir)),
+                         ["a.vtk", "b.vtk", "out.pvd", "out_0.vtp", "r_0.json", "r_1.json"])
+        with open(self.path("out.pvd")) as f:
+            collection = f.read()
+        self.assertIn('file="out_0.vtp"', collection)
+        self.assertNotIn("out_1.vtp", collection)
+
     def test_a_rename_onto_an_immutable_file_undoes_the_others(self):
         out_dir = self.with_earlier_results("out")
         report = os.path.join(out_dir, "report.json")
