@@ -5,7 +5,8 @@
 // (interrupt_flag) stops at its next check (between sweeps, before its outputs are committed)
 // and exits 130 with no output written; a second signal, or any signal to a command that never
 // reads the flag, removes every temporary output and ends the process with 130 at once. SIGTERM
-// and SIGHUP exit 130 too, so that a caller sees one code for "interrupted".
+// and SIGHUP exit 130 too, so that a caller sees one code for "interrupted". A signal that comes
+// while a commit is renaming waits for it: the outputs it put in place are then complete.
 #include "vamir/strategy/strategy.h"
 
 namespace vamir::cli {

@@ -128,7 +128,9 @@ class Outputs(TempDirTest):
             time.sleep(at)
             writing_now = bool(temporaries(out_dir))
             proc.send_signal(signum)
-            if i % 5 == 4:  # a second signal: the outputs are removed at once
+            # A second signal: the watcher removes the temporaries at once (not near the
+            # commit, where it would wait for the renames and end the run with them made).
+            if i in (3, 7, 12, 16):
                 time.sleep(0.05)
                 proc.send_signal(signum)
             _, err = proc.communicate(timeout=120)
