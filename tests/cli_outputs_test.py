@@ -194,7 +194,7 @@ class Outputs(TempDirTest):
             self.assertTrue(f.read(64).startswith(b"<?xml"))
         for name in ["out.vtp", "report.json"]:
             self.assertTrue(os.path.islink(os.path.join(out_dir, f"{name}.tmp{proc.pid}")))
-        self.assertEqual(temporaries(out_dir),
+        self.assertEqual(sorted(temporaries(out_dir)),
                          [f"out.vtp.tmp{proc.pid}", f"report.json.tmp{proc.pid}"])
 
     # --- late failures -------------------------------------------------------------------------
