@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "evolution_options.h"
@@ -18,8 +19,8 @@
 #include "report.h"
 #include "series.h"
 #include "vamir/analysis/split_regions.h"
-#include "vamir/atomic_file.h"
 #include "vamir/error.h"
+#include "vamir/output_transaction.h"
 #include "vamir/vamir.h"
 
 namespace vamir::cli {
@@ -56,15 +57,27 @@ void check_outputs(const ReconstructArguments& args) {
     analysis::region_format_from_name(args.split_format);
     check_output_directory("--split-regions", args.split_directory);
   }
+  std::vector<NamedPath> inputs;
+  for (const std::string& input : args.inputs) inputs.push_back({"the input", input});
+  check_distinct_paths(inputs, {{"-o", args.output},
+                                {"--report", args.report},
+                                {"--trace", args.trace},
+                                {"--save-levelsets", args.save_levelsets},
+                                {"--split-regions", args.split_directory}});
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
+/// Writes every output of one reconstruction into `outputs`, which the caller commits (with a
+/// series' collection); returns the one-line summary to print once committed.
+std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd,
+                            OutputTransaction& outputs) {
   check_outputs(args);
-  const StrategyRegistry registry = default_registry({.save_levelsets = args.save_levelsets});
+  const std::string levelsets =
+      args.save_levelsets.empty() ? "" : outputs.file(args.save_levelsets);
+  const StrategyRegistry registry = default_registry({.save_levelsets = levelsets});
   ReconstructOptions options = evolution_options(args.evolution, cmd);
   options.strategy = args.strategy;
   options.registry = &registry;
@@ -83,17 +96,16 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   const ReconstructResult result = reconstruct(problem, options);
   progress.finish();
 
-  // The region surfaces first: a region that cannot be split fails before any file is written.
   start = std::chrono::steady_clock::now();
   throw_if_cancelled(options.cancel);
   if (!args.split_directory.empty()) {
     analysis::SplitOptions split;
     split.format = analysis::region_format_from_name(args.split_format);
-    analysis::split_regions(result.reconstruction, args.split_directory, split);
+    analysis::split_regions(result.reconstruction, outputs.directory(args.split_directory), split);
   }
   throw_if_cancelled(options.cancel);
-  write_result(problem, result, args.output, args.result_file);
-  if (!args.trace.empty()) write_trace(result.trace, args.trace);
+  write_result(problem, result, outputs.file(args.output), args.result_file);
+  if (!args.trace.empty()) write_trace(result.trace, outputs.file(args.trace));
   const double write_seconds = seconds_since(start);
 
   if (!args.report.empty()) {
@@ -102,13 +114,14 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
     report["output"] = args.output;
     report["seconds"]["read"] = read_seconds;
     report["seconds"]["write"] = write_seconds;
-    write_atomically(args.report,
-                     [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
+    outputs.write(args.report, [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
   }
   const Score& s = result.score;
-  std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
-            << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
-            << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  std::ostringstream summary;
+  summary << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
+          << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
+          << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  return summary.str();
 }
 
 /// One reconstruction, or one per step of a series (series.h).
@@ -116,15 +129,21 @@ void run_reconstruct(const ReconstructArguments& args, const CLI::App& cmd) {
   if (!is_series(args.inputs, args.input_options)) {
     ReconstructArguments one = args;
     one.input = args.inputs.front();
-    return reconstruct_one(one, cmd);
+    // Every output is written under a temporary name and renamed into place only once all of
+    // them are complete (output_transaction.h): a failure or a signal leaves the earlier files.
+    OutputTransaction outputs;
+    const std::string summary = reconstruct_one(one, cmd, outputs);
+    outputs.commit(interrupt_flag());
+    std::cout << summary;
+    return;
   }
   run_series(args.inputs, args.input_options, {"", args.output, args.report, args.trace},
-             [&](const SeriesInput& input, const SeriesStep& step) {
+             [&](const SeriesInput& input, const SeriesStep& step, OutputTransaction& outputs) {
                ReconstructArguments one = args;
                one.input = input.path;
                one.input_options = input.options;
                one.output = step.output, one.report = step.report, one.trace = step.trace;
-               reconstruct_one(one, cmd);
+               return reconstruct_one(one, cmd, outputs);
              });
 }
 
