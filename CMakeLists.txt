@@ -28,6 +28,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
 include(cmake/VamirWarnings.cmake)
+include(cmake/VamirSanitize.cmake)
 
 include(GNUInstallDirs)
 
@@ -45,4 +46,8 @@ endif()
 if(VAMIR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets (VAMIR_FUZZ) and, with the tests, the replay of their corpora and regressions.
+if(VAMIR_BUILD_TESTS OR VAMIR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
