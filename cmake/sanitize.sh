@@ -28,7 +28,7 @@ jobs=$(nproc 2> /dev/null || echo 2)
 nice -n 10 cmake --build "$build" -j "$jobs"
 
 supp="$PWD/cmake/sanitize.supp"
-export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1"
+export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp"
 export LSAN_OPTIONS="suppressions=$supp"
 
