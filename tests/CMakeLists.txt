@@ -103,7 +103,11 @@ add_test(NAME vtk_youngs_test
 set_tests_properties(vtk_youngs_test PROPERTIES LABELS vtk SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 add_subdirectory(openfoam)
-add_subdirectory(bench)
+# Benchmarks are run by hand, never by ctest (README, "Benchmarks"); sanitizer builds leave them out.
+option(VAMIR_BENCHMARKS "Build the benchmarks of tests/bench" ON)
+if(VAMIR_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 # The Python module's tests (python/tests), in Debian's Python, when the module is built.
 if(TARGET vamir_python)
