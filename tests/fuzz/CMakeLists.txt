@@ -8,9 +8,15 @@ set(VAMIR_FUZZ_TARGETS
   mesh_vtp mesh_vtk mesh_ply mesh_obj mesh_off mesh_stl
 )
 
+find_package(OpenVDB REQUIRED)
+
 function(vamir_fuzz_libraries target name)
   if(name STREQUAL "fractions_vdb")
-    target_link_libraries(${target} PRIVATE vamir_levelset)
+    # The .vdb reader is the one source of the level-set library that needs nothing else of it:
+    # compiled alone here, so fuzzing it does not wait for the level-set strategy to build.
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/levelset/vamir/levelset/vdb_fractions.cpp)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/levelset)
+    target_link_libraries(${target} PRIVATE vamir_model OpenVDB::openvdb)
   elseif(name MATCHES "^fractions_")
     target_link_libraries(${target} PRIVATE vamir_io)
   elseif(name MATCHES "^openfoam_")
