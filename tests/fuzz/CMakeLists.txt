@@ -33,6 +33,12 @@ if(VAMIR_FUZZ)
     add_executable(fuzz_${name} ${name}.cpp)
     vamir_fuzz_libraries(fuzz_${name} ${name})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    if(name STREQUAL "fractions_vdb")
+      # The one target that includes OpenVDB, hence oneTBB: its headers' known reports are left
+      # unchecked (cmake/sanitize-ignorelist.txt says which and why).
+      target_compile_options(fuzz_${name} PRIVATE
+        -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitize-ignorelist.txt)
+    endif()
     add_dependencies(fuzz_targets fuzz_${name})
   endforeach()
 endif()
