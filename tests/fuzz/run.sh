@@ -50,6 +50,8 @@ nice -n 10 cmake --build "$build" -j "$jobs" --target $(printf 'fuzz_%s ' "${tar
 # Reports name source lines; a UBSan report stops the run (the build does not recover either).
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+# Third-party leaks only, each documented there (OpenVDB's on corrupt files).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$root/cmake/sanitize.supp}"
 
 summary=()
 failed=0
