@@ -13,8 +13,8 @@
 # - install_example_test is skipped: it builds a user's project against the installed static
 #   libraries, which, built with ASan, link only into a program that is itself built with
 #   -fsanitize; that test checks the package, which the normal suite covers.
-# Third-party code (OpenVDB, TBB, OpenMesh) has no report to suppress at present
-# (cmake/sanitize.supp lists the suppressions and why, should one be needed).
+# Reports in third-party code (OpenVDB, TBB, OpenMesh) only are suppressed, each documented in
+# cmake/sanitize.supp with the report and why it is not vamir's.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build-sanitize
