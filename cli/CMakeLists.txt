@@ -16,6 +16,7 @@ add_executable(vamir
   seed_command.cpp
   series.cpp
   stats_command.cpp
+  truth_options.cpp
 )
 target_link_libraries(vamir PRIVATE vamir::vamir
   CLI11::CLI11 nlohmann_json::nlohmann_json)

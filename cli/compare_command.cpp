@@ -1,5 +1,5 @@
-// `vamir compare FILE [--strategies a,b,...] [--json] [--plot OUT.png] [--render DIR]
-//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
+// `vamir compare FILE [--strategies a,b,...] [--truth SPEC ...] [--json] [--plot OUT.png]
+//  [--render DIR] [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
 #include <unistd.h>
 
 #include <cstdio>
@@ -8,21 +8,24 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
+#include "compare_table.h"
 #include "evolution_options.h"
 #include "input.h"
 #include "interrupt.h"
-#include "compare_table.h"
 #include "report.h"
+#include "truth_options.h"
+#include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/registry.h"
-#include "vamir/strategy/compare.h"
+#include "vamir/api/truth_files.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
 #include "vamir/picture/chart.h"
 #include "vamir/picture/picture.h"
-#include "vamir/analysis/region_surfaces.h"
+#include "vamir/strategy/compare.h"
 
 namespace vamir::cli {
 namespace {
@@ -35,9 +38,36 @@ struct CompareArguments {
   std::string plot;
   std::string render;
   EvolutionArguments evolution;
+  TruthArguments truth;
 };
 
+// Each row's distance to the truth, in row order (empty without --truth).
+std::vector<InterfaceDistance> row_distances(const Problem& problem, const Comparison& c,
+                                             const std::optional<TruthSurface>& truth,
+                                             const DistanceOptions& options) {
+  std::vector<InterfaceDistance> distances;
+  if (truth)
+    for (const ComparisonRow& row : c.rows)
+      distances.push_back(interface_distance(problem.grid, row.reconstruction, *truth, options));
+  return distances;
+}
+
+// All pairs pooled, two-sided, in cell widths: one line per strategy under the comparison table.
+void print_distance_table(std::ostream& out, const Comparison& c,
+                          const std::vector<InterfaceDistance>& distances) {
+  out << "\ndistance to the truth, all pairs, two-sided (cell widths):\n"
+      << "  strategy              mean        p95        max\n";
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    const DistanceFigures& f = distances[k].all.two_sided;
+    const double h = distances[k].cell_width;
+    out << "  " << std::left << std::setw(18) << c.rows[k].strategy << std::right
+        << std::setprecision(4) << std::setw(10) << f.mean / h << " " << std::setw(10) << f.p95 / h
+        << " " << std::setw(10) << f.max / h << "\n";
+  }
+}
+
 nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
+                               const std::vector<InterfaceDistance>& distances,
                                const CompareArguments& args) {
   nlohmann::json j;
   j["input"] = args.input;
@@ -47,8 +77,10 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
                {"potts_sweeps", st.potts_sweeps},     {"seconds", c.seed_seconds}};
   j["noise_floor"] = noise_floor_json(problem, c.noise_floor);
   j["strategies"] = nlohmann::json::array();
-  for (const ComparisonRow& row : c.rows) {
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    const ComparisonRow& row = c.rows[k];
     nlohmann::json r = score_json(problem, row.score);
+    if (!distances.empty()) r["truth"] = distance_json(problem, distances[k], args.truth.distance);
     r["name"] = row.strategy;
     r["cleaned"] = cleaned_score_json(row.cleaned_score);
     r["mean_normal_angle"] = row.mean_normal_angle;
@@ -57,7 +89,8 @@ nlohmann::json comparison_json(const Problem& problem, const Comparison& c,
     r["iterations"] = row.iterations;
     // Topology beside the volumes: connected pieces of every material's region (region_components).
     for (MaterialId m = 0; m < problem.material_count(); ++m)
-      r["materials"][m]["components"] = analysis::region_components(row.reconstruction, m).solid_components;
+      r["materials"][m]["components"] =
+          analysis::region_components(row.reconstruction, m).solid_components;
     for (const auto& [name, value] : row.parameters) r["parameters"][name] = value;
     j["strategies"].push_back(r);
   }
@@ -92,6 +125,8 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
   const StrategyRegistry registry = default_registry();
 
   const Problem problem = read_problem(args.input, args.input_options);
+  std::optional<TruthSurface> truth;
+  if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs);
   if (!args.render.empty() && problem.grid.dimension != 2)
     throw UsageError("--render draws 2D problems only; " + args.input + " is 3D.");
 
@@ -106,11 +141,14 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
       std::fprintf(stderr, "running %s ...\n", name.c_str());
     };
   const Comparison comparison = compare_strategies(problem, registry, options);
+  const auto distances = row_distances(problem, comparison, truth, args.truth.distance);
 
-  if (args.json)
-    std::cout << std::setw(2) << comparison_json(problem, comparison, args) << "\n";
-  else
+  if (args.json) {
+    std::cout << std::setw(2) << comparison_json(problem, comparison, distances, args) << "\n";
+  } else {
     print_comparison_table(std::cout, comparison, args.input);
+    if (truth) print_distance_table(std::cout, comparison, distances);
+  }
   if (!args.plot.empty()) write_plot(comparison, args);
   if (!args.render.empty()) write_renders(problem, comparison, args);
 }
@@ -135,6 +173,7 @@ void add_compare_command(CLI::App& app) {
       "--render", args->render,
       "2D problems: write one picture per method and compare.png, side by side, into this folder");
   add_evolution_options(cmd, args->evolution);
+  add_truth_options(cmd, args->truth);
   cmd->callback([args, cmd] { run_compare(*args, *cmd); });
 }
 

@@ -1,4 +1,5 @@
-// `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
+// `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv] [--truth
+// SPEC ...]
 //  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
 //  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
 //  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`, or `vamir reconstruct FILE1 FILE2 ... |
@@ -8,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "evolution_options.h"
@@ -17,6 +19,7 @@
 #include "progress.h"
 #include "report.h"
 #include "series.h"
+#include "truth_options.h"
 #include "vamir/analysis/split_regions.h"
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
@@ -38,6 +41,7 @@ struct ReconstructArguments {
   std::string split_format = "ply";
   ReadOptions input_options;
   EvolutionArguments evolution;
+  TruthArguments truth;
 };
 
 void check_outputs(const ReconstructArguments& args) {
@@ -79,6 +83,8 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
     throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input +
                      " is 2D");
   check_result_path(args.output, args.result_file, &problem);
+  std::optional<TruthSurface> truth;
+  if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs);
 
   const ReconstructResult result = reconstruct(problem, options);
   progress.finish();
@@ -95,6 +101,9 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   write_result(problem, result, args.output, args.result_file);
   if (!args.trace.empty()) write_trace(result.trace, args.trace);
   const double write_seconds = seconds_since(start);
+  std::optional<InterfaceDistance> distance;
+  if (truth)
+    distance = interface_distance(problem.grid, result.reconstruction, *truth, args.truth.distance);
 
   if (!args.report.empty()) {
     nlohmann::json report = reconstruct_json(problem, result);
@@ -102,6 +111,7 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
     report["output"] = args.output;
     report["seconds"]["read"] = read_seconds;
     report["seconds"]["write"] = write_seconds;
+    if (distance) report["truth"] = distance_json(problem, *distance, args.truth.distance);
     write_atomically(args.report,
                      [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
   }
@@ -109,6 +119,7 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   std::cout << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
             << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
             << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  if (distance) print_distance(std::cout, problem, *distance);
 }
 
 /// One reconstruction, or one per step of a series (series.h).
@@ -161,6 +172,7 @@ void add_reconstruct_command(CLI::App& app) {
   cmd->add_option("--save-levelsets", args->save_levelsets,
                   "levelset: write the final level sets, one FloatGrid per material (.vdb)");
   add_evolution_options(cmd, args->evolution);
+  add_truth_options(cmd, args->truth);
   cmd->callback([args, cmd] { run_reconstruct(*args, *cmd); });
 }
 

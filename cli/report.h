@@ -5,8 +5,9 @@
 #include <ostream>
 
 #include "vamir/api/reconstruct.h"
-#include "vamir/problem.h"
 #include "vamir/metric/score.h"
+#include "vamir/problem.h"
+#include "vamir/truth/interface_distance.h"
 
 namespace vamir::cli {
 
@@ -31,5 +32,15 @@ nlohmann::json noise_floor_json(const Problem& problem, const NoiseFloorReport& 
 /// cleaned (cleaned_score_json: against the fractions without the haze), noise_floor
 /// (noise_floor_json), parameters, seconds per stage.
 nlohmann::json reconstruct_json(const Problem& problem, const ReconstructResult& result);
+
+/// The distance to the truth (the `truth` section of every report): cell_width, spacing,
+/// samples_per_cell, unmatched_reconstructed_area, unmatched_true_area, all and pairs (list);
+/// each pair: materials (names), reconstructed_area, true_area, matched, samples, and to_truth,
+/// from_truth, two_sided, each {mean, p95, max} in world units and {mean,p95,max}_cells in cell
+/// widths.
+nlohmann::json distance_json(const Problem& problem, const InterfaceDistance& distance,
+                             const DistanceOptions& options);
+
+void print_distance(std::ostream& out, const Problem& problem, const InterfaceDistance& distance);
 
 }  // namespace vamir::cli

@@ -1,14 +1,17 @@
-// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--spacing H..] [--origin X..]
-// [--json]`
+// `vamir score FRACTIONS [MESH] [--region MATERIAL=FILE ...] [--truth SPEC ...]
+// [--samples-per-cell S] [--spacing H..] [--origin X..] [--json]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "input.h"
 #include "report.h"
-#include "vamir/error.h"
+#include "truth_options.h"
 #include "vamir/analysis/region_surfaces.h"
+#include "vamir/api/truth_files.h"
+#include "vamir/error.h"
 #include "vamir/meshio/reconstruction_io.h"
 #include "vamir/metric/score.h"
 
@@ -20,6 +23,7 @@ struct ScoreArguments {
   ReadOptions input;
   std::string mesh;
   std::vector<std::string> regions;
+  TruthArguments truth;
   bool json = false;
 };
 
@@ -88,12 +92,19 @@ void run_score(const ScoreArguments& args) {
                                             : read_reconstruction(args.mesh);
   if (!args.mesh.empty()) check_mesh_fits(problem, reconstruction, args);
   const Score s = score(problem, reconstruction);
+  std::optional<InterfaceDistance> distance;
+  if (!args.truth.specs.empty())
+    distance = interface_distance(problem.grid, reconstruction,
+                                  read_truth(problem, args.truth.specs), args.truth.distance);
   if (args.json) {
-    std::cout << std::setw(2) << score_json(problem, s) << "\n";
+    nlohmann::json j = score_json(problem, s);
+    if (distance) j["truth"] = distance_json(problem, *distance, args.truth.distance);
+    std::cout << std::setw(2) << j << "\n";
   } else {
     std::cout << (args.mesh.empty() ? std::string("regions") : args.mesh) << " scored against "
               << args.fractions << ":\n";
     print_score(std::cout, problem, s);
+    if (distance) print_distance(std::cout, problem, *distance);
   }
 }
 
@@ -113,6 +124,7 @@ void add_score_command(CLI::App& app) {
       "--region", args->regions,
       "MATERIAL=FILE: a closed, outward-oriented surface of one material (OBJ, OFF, STL, "
       "PLY, VTK polydata); repeat for each material");
+  add_truth_options(cmd, args->truth);
   cmd->add_flag("--json", args->json, "Print JSON");
   cmd->callback([args] { run_score(*args); });
 }

@@ -11,6 +11,7 @@
 #include "vamir/api/registry.h"
 #include "vamir/api/result_files.h"
 #include "vamir/api/series_inputs.h"
+#include "vamir/api/truth_files.h"
 #include "vamir/cases/cases.h"
 #include "vamir/error.h"
 #include "vamir/meshio/reconstruction_io.h"
@@ -23,3 +24,5 @@
 #include "vamir/strategy/compare.h"
 #include "vamir/strategy/strategy.h"
 #include "vamir/topology/seed.h"
+#include "vamir/truth/case_truth.h"
+#include "vamir/truth/interface_distance.h"

@@ -7,10 +7,11 @@ add_library(vamir_api STATIC
   result_files.cpp
   reconstruct.cpp
   series_inputs.cpp
+  truth_files.cpp
   registry.cpp
 )
 target_link_libraries(vamir_api PUBLIC
-  vamir_model vamir_geometry vamir_metric vamir_io vamir_meshio vamir_cases vamir_topology
+  vamir_model vamir_geometry vamir_metric vamir_io vamir_meshio vamir_cases vamir_truth vamir_topology
   vamir_strategy vamir_baselines vamir_picture vamir_openfoam vamir_mesh vamir_analysis vamir_levelset)
 vamir_warnings(vamir_api)
 add_library(vamir::vamir ALIAS vamir_api)

@@ -1,0 +1,24 @@
+#pragma once
+// The truth a reconstruction is measured against, named as the command line names it: closed
+// surface files (those generate mesh read) or an analytic case's model.
+#include <string>
+#include <vector>
+
+#include "vamir/problem.h"
+#include "vamir/truth/truth_surface.h"
+
+namespace vamir::inline api {
+
+/// The truth for `problem` from `specs`, each one of:
+/// - `case:NAME`: the closed-form model of the generated case NAME (truth/case_truth.h), alone;
+/// - `MATERIAL=FILE`: a closed surface (OBJ, OFF, STL, PLY, VTK polydata) bounding the solid of
+///   MATERIAL (a name or an id of the problem's);
+/// - `FILE`: the same, for the material named after the file's stem (as generate mesh names it).
+/// Surfaces bound disjoint solids in one background: the one material no spec names when there is
+/// exactly one, else the material named `background`.
+/// \throw UsageError when `specs` is empty, mixes a case with files, names an unknown material
+///        (listing the known ones) or one twice, or no background can be told; as case_truth.
+/// \throw InputError when a file cannot be read (meshio::read_region) or is not 3D.
+TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs);
+
+}  // namespace vamir::inline api

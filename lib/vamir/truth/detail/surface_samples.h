@@ -1,0 +1,32 @@
+#pragma once
+// Internal to the truth: deterministic, area-weighted sample points on faces and spheres, the
+// quadrature behind the mean, percentile and maximum distances.
+#include <vector>
+
+#include "vamir/truth/detail/face_tree.h"
+#include "vamir/truth/truth_surface.h"
+
+namespace vamir::inline truth::detail {
+
+/// Sample points and their weights (area in 3D, length in 2D; world units); the weights of one
+/// face's samples add up to its measure.
+struct Samples {
+  std::vector<Vec3> points;
+  std::vector<double> weights;
+};
+
+/// Appends the samples of a face at spacing `spacing` (world units). A triangle is split into m^2
+/// similar triangles, m = ceil(longest edge / spacing), and sampled at their corners, each corner
+/// weighted a third of the area of the small triangles around it: the trapezoid rule, exact for
+/// linear functions, and the face's own vertices and edges are among the samples (where the
+/// distance from a flat face to a convex surface peaks). A segment is split into m equal pieces
+/// the same way.
+void sample_face(const TreeFace& face, double spacing, Samples& out);
+
+/// Appends the samples of a sphere (3D) or circle (2D, in z = 0) at spacing about `spacing`.
+/// A sphere: Archimedes' equal-area map, n_z = ceil(2 r / spacing) bands of equal height times
+/// n_phi = ceil(2 pi r / spacing) equal sectors, each sampled at its centre with weight
+/// 4 pi r^2 / (n_z n_phi). A circle: ceil(2 pi r / spacing) equal arcs sampled at their middles.
+void sample_sphere(const TruthSphere& sphere, int dimension, double spacing, Samples& out);
+
+}  // namespace vamir::inline truth::detail

@@ -1,0 +1,58 @@
+#pragma once
+// The true interfaces a reconstruction is measured against: the surfaces the fractions came from,
+// each piece labelled with the two materials it separates, as a reconstruction's faces are.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "vamir/fractions.h"
+#include "vamir/reconstruction.h"
+
+namespace vamir::inline truth {
+
+/// A sphere (3D) or a circle in the plane z = 0 (2D) of the model, separating `inside` from
+/// `outside`. World units.
+struct TruthSphere {
+  Vec3 centre;
+  double radius = 0;
+  MaterialId inside = 0;
+  MaterialId outside = 0;
+};
+
+/// Triangles (3D) or segments (2D) in `mesh` (their front and back name the materials they
+/// separate; orientation does not matter) and spheres whose distance is closed form. Faces with
+/// outside_material or the same material on both sides separate nothing and are ignored.
+struct TruthSurface {
+  int dimension = 3;
+  Reconstruction mesh;
+  std::vector<TruthSphere> spheres;
+};
+
+/// One closed solid of the truth: the region of `material` bounded by `mesh`.
+struct TruthSolid {
+  MaterialId material = 0;
+  const Reconstruction* mesh = nullptr;  ///< closed, 3D; its face materials are ignored
+};
+
+/// The truth of disjoint closed solids in a background: every solid's faces separate its material
+/// from `background` (what generate mesh writes: cases::surface_fractions).
+/// \throw UsageError when a solid has no mesh or is not 3D, or a material is below 0.
+TruthSurface solids_truth(std::span<const TruthSolid> solids, MaterialId background);
+
+/// The unordered pair of materials a face separates, lower id first: the key the distances are
+/// grouped by.
+struct MaterialPair {
+  MaterialId first = 0;
+  MaterialId second = 0;
+  friend constexpr auto operator<=>(const MaterialPair&, const MaterialPair&) = default;
+};
+
+/// The pair of a face's front and back; nullopt-like {-1, -1} when the face separates nothing
+/// (outside_material on a side, or the same material on both).
+constexpr MaterialPair face_pair(MaterialId front, MaterialId back) {
+  if (front == back || front == outside_material || back == outside_material)
+    return {outside_material, outside_material};
+  return front < back ? MaterialPair{front, back} : MaterialPair{back, front};
+}
+
+}  // namespace vamir::inline truth
