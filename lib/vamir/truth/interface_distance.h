@@ -13,10 +13,10 @@
 namespace vamir::inline truth {
 
 struct DistanceOptions {
-  /// Samples per cell width along a face: the sample spacing is cell_width / this. At 4 every
-  /// figure of the icosphere and bundled meshes moves by less than 1% when it is doubled
-  /// (tests/truth_test.cpp).
-  double samples_per_cell = 4;
+  /// Samples per cell width along a face: the sample spacing is cell_width / this. At 8 the
+  /// figures of a PLIC sphere at 16^3 move by under 1% when it is doubled (tests/truth_test.cpp),
+  /// those of the explicit strategy's smoother meshes by less.
+  double samples_per_cell = 8;
 };
 
 /// Distances in world units over one sample set: the area-weighted mean, the 95th percentile of

@@ -12,27 +12,38 @@ int pieces(double length, double spacing) { return std::max(1, int(std::ceil(len
 void sample_segment(const Vec3& a, const Vec3& b, double spacing, Samples& out) {
   const double length = norm(b - a);
   const int m = pieces(length, spacing);
-  for (int k = 0; k <= m; ++k) {
-    out.points.push_back(a + (double(k) / m) * (b - a));
-    out.weights.push_back((k == 0 || k == m ? 0.5 : 1.0) * length / m);
+  for (int k = 0; k < m; ++k) {
+    out.points.push_back(a + ((k + 0.5) / m) * (b - a));
+    out.weights.push_back(length / m);
+  }
+  for (const Vec3& end : {a, b}) {
+    out.points.push_back(end);
+    out.weights.push_back(0);
   }
 }
 
-// Corners of the m^2 small triangles of the lattice a + (i/m) ab + (j/m) ac, i + j <= m: a
-// corner touches 1 small triangle, a point inside an edge 3, an interior point 6.
+// The centroids of the m^2 similar triangles of the lattice a + (i/m) ab + (j/m) ac, each
+// weighted its area (the midpoint rule), and the face's corners with no weight: the distance from
+// a flat face to a convex surface peaks there, so the maximum sees them without biasing the mean.
 void sample_triangle(const TreeFace& f, double spacing, Samples& out) {
   const Vec3 ab = f.b - f.a, ac = f.c - f.a;
   const double area = norm(cross(ab, ac)) / 2;
   const double longest = std::max({norm(ab), norm(ac), norm(f.c - f.b)});
   const int m = pieces(longest, spacing);
-  const double share = area / (3.0 * m * m);
-  for (int j = 0; j <= m; ++j)
-    for (int i = 0; i + j <= m; ++i) {
-      const int edges = (i == 0) + (j == 0) + (i + j == m);
-      const int touching = edges == 0 ? 6 : (edges == 1 ? 3 : 1);
-      out.points.push_back(f.a + (double(i) / m) * ab + (double(j) / m) * ac);
-      out.weights.push_back(touching * share);
+  const double share = area / (double(m) * m);
+  const auto at = [&](double i, double j) { return f.a + (i / m) * ab + (j / m) * ac; };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i + j < m; ++i) {
+      out.points.push_back(at(i + 1.0 / 3, j + 1.0 / 3));
+      out.weights.push_back(share);
+      if (i + j + 2 > m) continue;
+      out.points.push_back(at(i + 2.0 / 3, j + 2.0 / 3));
+      out.weights.push_back(share);
     }
+  for (const Vec3& corner : {f.a, f.b, f.c}) {
+    out.points.push_back(corner);
+    out.weights.push_back(0);
+  }
 }
 
 }  // namespace
