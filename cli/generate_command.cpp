@@ -1,6 +1,6 @@
 // `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--format F] [--layout L]`
-// `vamir generate mesh --from SURFACE [--from SURFACE ...] [--res N] [--padding P] -o FILE`
-// FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
+// `vamir generate mesh --from SURFACE [--from SURFACE ...] [--res N] [--padding P | --grid G] -o
+// FILE` FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -25,6 +25,7 @@ struct GenerateArguments {
   CaseOptions options;
   std::vector<std::string> surfaces;  ///< mesh: the closed surfaces, one material each
   int padding = SurfaceGridOptions{}.padding;
+  std::string grid;  ///< mesh: take the grid of this fraction file instead of fitting one
   std::string output;
   std::string format = "auto";
   std::string layout = "array_per_material";
@@ -48,11 +49,17 @@ std::string case_list() {
 }
 
 // Each --from file is a material named after its stem (meshio::read_region reads every format).
-Problem surface_case(const GenerateArguments& args) {
+Problem surface_case(const GenerateArguments& args, const CLI::App& cmd) {
   std::vector<NamedSurface> surfaces;
   for (const std::string& path : args.surfaces)
     surfaces.push_back(
         {std::filesystem::path(path).stem().string(), path, read_region(path, 0, 3)});
+  if (!args.grid.empty()) {
+    if (cmd.count("--res") > 0 || cmd.count("--padding") > 0)
+      throw UsageError("--grid takes the whole grid from " + args.grid +
+                       "; give it without --res and --padding");
+    return surface_fractions(surfaces, read_problem(args.grid).grid);
+  }
   SurfaceGridOptions grid;
   if (args.options.resolution > 0) grid.resolution = args.options.resolution;
   grid.padding = args.padding;
@@ -81,12 +88,13 @@ void print_npy_geometry(const Grid& grid, const std::string& path) {
             << axis_list(spacing) << " --origin " << axis_list(origin) << "\n";
 }
 
-void run_generate(const GenerateArguments& args) {
+void run_generate(const GenerateArguments& args, const CLI::App& cmd) {
   const bool mesh = args.name == mesh_case;
   if (mesh == args.surfaces.empty())
     throw UsageError(mesh ? "generate mesh needs at least one --from SURFACE"
                           : "--from is only for generate mesh");
-  const Problem problem = mesh ? surface_case(args) : generate_case(args.name, args.options);
+  if (!mesh && !args.grid.empty()) throw UsageError("--grid is only for generate mesh");
+  const Problem problem = mesh ? surface_case(args, cmd) : generate_case(args.name, args.options);
   WriteOptions write;
   write.format = format_from_name(args.format);
   write.layout = layout_from_name(args.layout);
@@ -130,7 +138,10 @@ void add_generate_command(CLI::App& app) {
                   "array_per_material (one array vf_<name> each) or multi_component (one array "
                   "`fractions`)")
       ->check(CLI::IsMember({"array_per_material", "multi_component"}));
-  cmd->callback([args] { run_generate(*args); });
+  cmd->add_option("--grid", args->grid,
+                  "mesh: the grid of this fraction file (.vtk, .vti, .vtr, .vdb) instead of one "
+                  "fitted around the surfaces");
+  cmd->callback([args, cmd] { run_generate(*args, *cmd); });
 }
 
 }  // namespace vamir::cli

@@ -56,6 +56,8 @@ add_test(NAME cli_reconstruct_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOUR
 set_tests_properties(cli_reconstruct_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_generate_mesh_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_generate_mesh_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_generate_mesh_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_truth_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_truth_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_truth_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_openfoam_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_openfoam_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_openfoam_test PROPERTIES LABELS e2e TIMEOUT 600)
 

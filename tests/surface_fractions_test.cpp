@@ -164,3 +164,28 @@ TEST(SurfaceFractions, RefusesInwardNormalsAndOverlaps) {
 
 }  // namespace
 }  // namespace vamir
+
+namespace vamir {
+namespace {
+
+// On a given rectilinear grid, a box that leaves it on two sides: every cell holds the box's part
+// inside it, the product of the overlaps along the axes, to rounding; nothing beyond the grid.
+TEST(SurfaceFractions, OnAGivenRectilinearGridTheBoxPartInsideIsExact) {
+  const std::vector<double> nodes = {0, 0.2, 0.5, 0.55, 1};
+  const Grid grid = make_grid(3, {nodes, nodes, nodes}, "test grid");
+  const Vec3 lo{0.25, -0.3, 0.1}, size{0.5, 0.9, 1.4};
+  const Problem p = surface_fractions({{"box", "box", box_mesh(lo, size)}}, grid);
+  ASSERT_EQ(p.grid.nodes, grid.nodes);
+  for (CellIndex c = 0; c < grid.cell_count(); ++c) {
+    const CellCoord ijk = grid.coord(c);
+    double inside = 1;
+    for (int a = 0; a < 3; ++a)
+      inside *= overlap(nodes[ijk[a]], nodes[ijk[a] + 1], lo[a], lo[a] + size[a]);
+    EXPECT_NEAR(p.fractions.of(c, 1), inside / grid.cell_volume(c), 1e-12) << c;
+  }
+  const Grid plane = make_uniform_grid(2, {4, 4, 1}, {0, 0, 0}, {0.25, 0.25, 1});
+  EXPECT_THROW(surface_fractions({{"box", "box", box_mesh(lo, size)}}, plane), UsageError);
+}
+
+}  // namespace
+}  // namespace vamir

@@ -100,6 +100,28 @@ void check_disjoint(const Grid& grid, const RegionVolumes& volumes,
   }
 }
 
+// The fractions on `grid` of surfaces already checked.
+Problem checked_fractions(const std::vector<NamedSurface>& surfaces, const Grid& grid) {
+  Problem p;
+  p.grid = grid;
+  p.materials.push_back("background");
+  for (const NamedSurface& s : surfaces) p.materials.push_back(s.name);
+  const RegionVolumes volumes = region_volumes(p.grid, solids(surfaces));
+  check_disjoint(p.grid, volumes, surfaces);
+  p.fractions = generators::collect_fractions(
+      p.grid, p.material_count(), [&](const CellCoord& ijk, std::vector<MaterialFraction>& out) {
+        const CellIndex c = p.grid.index(ijk);
+        const double cell_volume = p.grid.cell_volume(c);
+        double covered = 0;
+        for (const MaterialFraction& e : volumes.cell(c)) {
+          out.push_back({e.material, e.fraction / cell_volume});
+          covered += e.fraction / cell_volume;
+        }
+        if (covered < 1) out.push_back({background, 1 - covered});
+      });
+  return p;
+}
+
 }  // namespace
 
 Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options) {
@@ -132,24 +154,16 @@ Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
                           const SurfaceGridOptions& options) {
   check_names(surfaces);
   for (const NamedSurface& s : surfaces) check_closed_outward(s);
-  Problem p;
-  p.grid = fitted_grid(bounding_box(surfaces), options);
-  p.materials.push_back("background");
-  for (const NamedSurface& s : surfaces) p.materials.push_back(s.name);
-  const RegionVolumes volumes = region_volumes(p.grid, solids(surfaces));
-  check_disjoint(p.grid, volumes, surfaces);
-  p.fractions = generators::collect_fractions(
-      p.grid, p.material_count(), [&](const CellCoord& ijk, std::vector<MaterialFraction>& out) {
-        const CellIndex c = p.grid.index(ijk);
-        const double cell_volume = p.grid.cell_volume(c);
-        double covered = 0;
-        for (const MaterialFraction& e : volumes.cell(c)) {
-          out.push_back({e.material, e.fraction / cell_volume});
-          covered += e.fraction / cell_volume;
-        }
-        if (covered < 1) out.push_back({background, 1 - covered});
-      });
-  return p;
+  return checked_fractions(surfaces, fitted_grid(bounding_box(surfaces), options));
+}
+
+Problem surface_fractions(const std::vector<NamedSurface>& surfaces, const Grid& grid) {
+  if (grid.dimension != 3)
+    throw UsageError("closed surfaces bound 3D solids; the grid given is " +
+                     std::to_string(grid.dimension) + "D");
+  check_names(surfaces);
+  for (const NamedSurface& s : surfaces) check_closed_outward(s);
+  return checked_fractions(surfaces, grid);
 }
 
 }  // namespace vamir::inline cases

@@ -47,4 +47,11 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
                           const SurfaceGridOptions& options = {});
 
+/// The same on a given 3D `grid` (another problem's, uniform or rectilinear): the solids' parts
+/// outside it are not counted (the metric drops faces beyond its footprint and fills the layers
+/// beneath faces above it, so every cell's volume stays exact).
+/// 	hrow UsageError when the grid is not 3D, or as above.
+/// 	hrow InputError as above.
+Problem surface_fractions(const std::vector<NamedSurface>& surfaces, const Grid& grid);
+
 }  // namespace vamir::inline cases
