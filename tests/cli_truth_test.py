@@ -112,6 +112,36 @@ class Truth(TempDirTest):
         self.assertIn(["shell1", "shell2"], matched)
         self.assertEqual(len(matched), 5)
 
+    def test_nested_solids_truth_follows_the_later_wins_partition(self):
+        outer = [(2 * x - 1, 2 * y - 1, 2 * z - 1) for x, y, z in CORNERS]
+        write_binary_stl(self.path("outer.stl"), outer, TRIANGLES)
+        write_binary_stl(self.path("inner.stl"), CORNERS, TRIANGLES)
+        r = run("generate", "mesh", "--from", self.path("outer.stl"), "--from",
+                self.path("inner.stl"), "--res", 10, "-o", self.path("nested.vti"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        info = json.loads(run("info", self.path("nested.vti"), "--json").stdout)
+        volumes = {m["name"]: m["volume"] for m in info["materials"]}
+        self.assertAlmostEqual(volumes["outer"], 8 - 1, delta=1e-12)
+        self.assertAlmostEqual(volumes["inner"], 1, delta=1e-12)
+        r = run("reconstruct", self.path("nested.vti"), "--strategy", "plic", "-o",
+                self.path("plic.vtp"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("score", self.path("nested.vti"), self.path("plic.vtp"), "--truth",
+                self.path("outer.stl"), "--truth", self.path("inner.stl"), "--json")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        pairs = {tuple(p["materials"]): p for p in json.loads(r.stdout)["truth"]["pairs"]}
+        self.assertTrue(pairs[("background", "outer")]["matched"])
+        self.assertTrue(pairs[("outer", "inner")]["matched"])
+        self.assertAlmostEqual(pairs[("outer", "inner")]["true_area"], 6, delta=1e-12)
+        # Crossing surfaces are refused with one line naming both.
+        shifted = [(x + 0.5, y, z) for x, y, z in CORNERS]
+        write_binary_stl(self.path("shifted.stl"), shifted, TRIANGLES)
+        r = run("generate", "mesh", "--from", self.path("inner.stl"), "--from",
+                self.path("shifted.stl"), "-o", self.path("x.vti"))
+        self.expect_input_error(r, "inner.stl and " + self.path("shifted.stl") +
+                                ": the surfaces cross or touch")
+        self.assertFalse(os.path.exists(self.path("x.vti")))
+
     def test_refusals(self):
         mesh = self.generate_eight(8)
         r = run("reconstruct", self.path("eight.vti"), "--strategy", "plic", "-o",

@@ -150,14 +150,15 @@ TEST(SurfaceFractions, RefusesAFlippedFace) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
-TEST(SurfaceFractions, RefusesInwardNormalsAndOverlaps) {
+TEST(SurfaceFractions, RefusesInwardNormalsAndCrossingSurfaces) {
   Reconstruction inward = box_mesh({0, 0, 0}, {1, 1, 1});
   for (Face& f : inward.faces) std::swap(f.vertex[1], f.vertex[2]);
   EXPECT_NE(refusal({{"cube", "in.ply", inward}}).find("outward normals"), std::string::npos);
   const std::string overlap = refusal({{"a", "a.ply", box_mesh({0, 0, 0}, {1, 1, 1})},
                                        {"b", "b.ply", box_mesh({0.5, 0.5, 0.5}, {1, 1, 1})}});
-  EXPECT_NE(overlap.find("a.ply and b.ply: the solids overlap in cell"), std::string::npos)
+  EXPECT_NE(overlap.find("a.ply and b.ply: the surfaces cross or touch near"), std::string::npos)
       << overlap;
+  EXPECT_EQ(overlap.find('\n'), std::string::npos) << overlap;
   EXPECT_THROW(surface_fractions({{"background", "x.ply", box_mesh({0, 0, 0}, {1, 1, 1})}}),
                UsageError);
 }
@@ -185,6 +186,40 @@ TEST(SurfaceFractions, OnAGivenRectilinearGridTheBoxPartInsideIsExact) {
   }
   const Grid plane = make_uniform_grid(2, {4, 4, 1}, {0, 0, 0}, {0.25, 0.25, 1});
   EXPECT_THROW(surface_fractions({{"box", "box", box_mesh(lo, size)}}, plane), UsageError);
+}
+
+}  // namespace
+}  // namespace vamir
+
+namespace vamir {
+namespace {
+
+// Later solids win: a box inside a box takes its volume from it, and an earlier box inside a
+// later one is buried; each material's volume in every cell is the closed-form difference of
+// the boxes' overlaps with the cell.
+TEST(SurfaceFractions, ANestedLaterSolidWinsAndAnEarlierOneIsBuried) {
+  const Vec3 outer_lo{0, 0, 0}, outer{1, 1, 1}, inner_lo{0.23, 0.31, 0.17}, inner{0.4, 0.35, 0.5};
+  const auto in_cell = [](const Box& cell, const Vec3& lo, const Vec3& size) {
+    double v = 1;
+    for (int a = 0; a < 3; ++a) v *= overlap(cell.lo[a], cell.hi[a], lo[a], lo[a] + size[a]);
+    return v;
+  };
+  const Problem p = surface_fractions({{"outer", "outer.ply", box_mesh(outer_lo, outer)},
+                                       {"inner", "inner.ply", box_mesh(inner_lo, inner)}},
+                                      {.resolution = 12, .padding = 1});
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c) {
+    const Box cell = p.grid.cell_box(p.grid.coord(c));
+    const double volume = p.grid.cell_volume(c);
+    const double small = in_cell(cell, inner_lo, inner), big = in_cell(cell, outer_lo, outer);
+    EXPECT_NEAR(p.fractions.of(c, 2), small / volume, 1e-12) << c;
+    EXPECT_NEAR(p.fractions.of(c, 1), (big - small) / volume, 1e-12) << c;
+  }
+  EXPECT_NEAR(material_volume(p, 1), 1 - 0.4 * 0.35 * 0.5, 1e-12);
+  const Problem buried = surface_fractions({{"inner", "inner.ply", box_mesh(inner_lo, inner)},
+                                            {"outer", "outer.ply", box_mesh(outer_lo, outer)}},
+                                           {.resolution = 12, .padding = 1});
+  EXPECT_EQ(material_volume(buried, 1), 0);
+  EXPECT_NEAR(material_volume(buried, 2), 1, 1e-12);
 }
 
 }  // namespace

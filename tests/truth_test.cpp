@@ -163,6 +163,12 @@ TEST(FaceTree, NearestFaceAgreesWithBruteForce) {
             std::numeric_limits<double>::infinity());
 }
 
+ReconstructOptions plic() {
+  ReconstructOptions options;
+  options.strategy = "plic";
+  return options;
+}
+
 // The icosphere of 20480 triangles through its exact fractions and PLIC at 16^3: the figures at
 // twice the sampling density move by less than 1%, and do not depend on the thread count.
 class IcosphereReconstruction : public ::testing::Test {
@@ -170,9 +176,8 @@ class IcosphereReconstruction : public ::testing::Test {
   static void SetUpTestSuite() {
     truth_mesh_ = testing::icosphere({0, 0, 0}, 1, 5, 1, 0);
     problem_ = surface_fractions({{"sphere", "icosphere", truth_mesh_}}, {.resolution = 16});
-    plic_ = reconstruct(problem_, {.strategy = "plic"}).reconstruction;
-    const TruthSolid solid{1, &truth_mesh_};
-    truth_ = solids_truth({&solid, 1}, 0);
+    plic_ = reconstruct(problem_, plic()).reconstruction;
+    truth_.mesh = truth_mesh_;  // between the sphere (1, inside) and the background (0)
   }
   static Reconstruction truth_mesh_, plic_;
   static Problem problem_;
@@ -213,9 +218,9 @@ TEST_F(IcosphereReconstruction, FiguresDoNotDependOnTheThreadCount) {
 
 TEST(CaseTruth, SpheresAreMatchedPairByPairWithinACell) {
   const Problem spheres = generate_case("spheres", {.resolution = 16});
-  const Reconstruction plic = reconstruct(spheres, {.strategy = "plic"}).reconstruction;
+  const Reconstruction mesh = reconstruct(spheres, plic()).reconstruction;
   const InterfaceDistance d =
-      interface_distance(spheres.grid, plic, case_truth("spheres", spheres.grid));
+      interface_distance(spheres.grid, mesh, case_truth("spheres", spheres.grid));
   std::size_t matched = 0;
   for (const PairDistance& p : d.pairs) {
     if (!p.matched) continue;

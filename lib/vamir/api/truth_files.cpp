@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "vamir/cases/surface_fractions.h"
 #include "vamir/error.h"
 #include "vamir/meshio/reconstruction_io.h"
 #include "vamir/truth/case_truth.h"
@@ -43,7 +44,7 @@ TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& 
       throw UsageError("--truth " + specs[0] + " is a whole truth; give it alone");
     return case_truth(specs[0].substr(case_prefix.size()), problem.grid);
   }
-  std::vector<Reconstruction> meshes;
+  std::vector<NamedSurface> surfaces;
   std::vector<MaterialId> materials;
   std::vector<char> named(problem.material_count(), 0);
   for (const std::string& spec : specs) {
@@ -59,12 +60,17 @@ TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& 
     named[m] = 1;
     if (problem.grid.dimension != 3)
       throw UsageError("--truth " + spec + ": surface files are truths of 3D problems only");
-    meshes.push_back(read_region(path, m, 3));
+    surfaces.push_back({problem.materials[m], path, read_region(path, m, 3)});
     materials.push_back(m);
   }
-  std::vector<TruthSolid> solids;
-  for (std::size_t k = 0; k < meshes.size(); ++k) solids.push_back({materials[k], &meshes[k]});
-  return solids_truth(solids, background(problem, named));
+  // The partition's materials are k + 1 for surfaces[k] and 0 for the background.
+  const MaterialId outside = background(problem, named);
+  TruthSurface truth;
+  truth.mesh = surface_partition(surfaces);
+  for (Face& f : truth.mesh.faces)
+    for (MaterialId* side : {&f.front, &f.back})
+      *side = *side == 0 ? outside : materials[*side - 1];
+  return truth;
 }
 
 }  // namespace vamir::inline api

@@ -14,11 +14,13 @@ namespace vamir::inline api {
 /// - `MATERIAL=FILE`: a closed surface (OBJ, OFF, STL, PLY, VTK polydata) bounding the solid of
 ///   MATERIAL (a name or an id of the problem's);
 /// - `FILE`: the same, for the material named after the file's stem (as generate mesh names it).
-/// Surfaces bound disjoint solids in one background: the one material no spec names when there is
-/// exactly one, else the material named `background`.
+/// Surfaces bound solids in one background (the one material no spec names when there is exactly
+/// one, else the material named `background`), later ones winning where they nest, as generate
+/// mesh makes them (cases::surface_partition).
 /// \throw UsageError when `specs` is empty, mixes a case with files, names an unknown material
 ///        (listing the known ones) or one twice, or no background can be told; as case_truth.
-/// \throw InputError when a file cannot be read (meshio::read_region) or is not 3D.
+/// \throw InputError when a file cannot be read (meshio::read_region), or as surface_partition
+///        (open, misoriented or crossing surfaces).
 TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs);
 
 }  // namespace vamir::inline api

@@ -9,6 +9,7 @@ add_library(vamir_cases STATIC
   polytope.cpp
   spheres.cpp
   surface_fractions.cpp
+  surface_fractions_nesting.cpp
   swirler.cpp
   voronoi.cpp
 )

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "vamir/cases/common.h"
+#include "vamir/cases/surface_fractions_nesting.h"
 #include "vamir/error.h"
 #include "vamir/metric/score.h"
 
@@ -14,9 +15,6 @@ namespace vamir::inline cases {
 namespace {
 
 constexpr MaterialId background = 0;
-
-// The metric's volumes carry a few ulps of the cell volume; an overlap is an excess beyond that.
-constexpr double overlap_tolerance = 1e-10;
 
 std::string point_text(const Vec3& p) {
   std::ostringstream out;
@@ -67,53 +65,21 @@ Box bounding_box(const std::vector<NamedSurface>& surfaces) {
   return box;
 }
 
-// Every solid's faces with its material on the back (inside) and the outside on the front, so
-// region_volumes measures each solid on its own; the background is what they leave.
-Reconstruction solids(const std::vector<NamedSurface>& surfaces) {
-  Reconstruction all;
-  for (std::size_t k = 0; k < surfaces.size(); ++k) {
-    const Reconstruction& mesh = surfaces[k].mesh;
-    const auto shift = std::uint32_t(all.points.size());
-    all.points.insert(all.points.end(), mesh.points.begin(), mesh.points.end());
-    for (const Face& f : mesh.faces)
-      all.faces.push_back({{f.vertex[0] + shift, f.vertex[1] + shift, f.vertex[2] + shift},
-                           outside_material,
-                           MaterialId(k + 1)});
-  }
-  return all;
-}
-
-// The first cell (in index order) the solids overfill.
-void check_disjoint(const Grid& grid, const RegionVolumes& volumes,
-                    const std::vector<NamedSurface>& surfaces) {
-  for (CellIndex c = 0; c < grid.cell_count(); ++c) {
-    const auto cell = volumes.cell(c);
-    double sum = 0;
-    for (const MaterialFraction& e : cell) sum += e.fraction;
-    const double cell_volume = grid.cell_volume(c);
-    if (cell.size() < 2 || sum <= cell_volume * (1 + overlap_tolerance)) continue;
-    const CellCoord ijk = grid.coord(c);
-    throw InputError(surfaces[cell[0].material - 1].source + " and " +
-                     surfaces[cell[1].material - 1].source + ": the solids overlap in cell (" +
-                     std::to_string(ijk[0]) + ", " + std::to_string(ijk[1]) + ", " +
-                     std::to_string(ijk[2]) + "); the rule is disjoint solids");
-  }
-}
-
 // The fractions on `grid` of surfaces already checked.
 Problem checked_fractions(const std::vector<NamedSurface>& surfaces, const Grid& grid) {
   Problem p;
   p.grid = grid;
   p.materials.push_back("background");
   for (const NamedSurface& s : surfaces) p.materials.push_back(s.name);
-  const RegionVolumes volumes = region_volumes(p.grid, solids(surfaces));
-  check_disjoint(p.grid, volumes, surfaces);
+  const RegionVolumes volumes = region_volumes(p.grid, detail::later_wins_partition(surfaces));
   p.fractions = generators::collect_fractions(
       p.grid, p.material_count(), [&](const CellCoord& ijk, std::vector<MaterialFraction>& out) {
         const CellIndex c = p.grid.index(ijk);
         const double cell_volume = p.grid.cell_volume(c);
         double covered = 0;
         for (const MaterialFraction& e : volumes.cell(c)) {
+          // The background's region is not closed (no domain boundary): it is what is left.
+          if (e.material == background) continue;
           out.push_back({e.material, e.fraction / cell_volume});
           covered += e.fraction / cell_volume;
         }
@@ -155,6 +121,12 @@ Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
   check_names(surfaces);
   for (const NamedSurface& s : surfaces) check_closed_outward(s);
   return checked_fractions(surfaces, fitted_grid(bounding_box(surfaces), options));
+}
+
+Reconstruction surface_partition(const std::vector<NamedSurface>& surfaces) {
+  check_names(surfaces);
+  for (const NamedSurface& s : surfaces) check_closed_outward(s);
+  return detail::later_wins_partition(surfaces);
 }
 
 Problem surface_fractions(const std::vector<NamedSurface>& surfaces, const Grid& grid) {

@@ -34,18 +34,26 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 /// gives the solids (region_volumes: the divergence theorem over column prisms), so they are the
 /// exact polyhedron-cell intersection volumes to rounding; fractions below 1e-13 are dropped.
 ///
-/// The solids must not overlap: a later-wins overlap would need the meshes' intersection, which is
-/// not computed. An overlap is refused where it overfills a cell (the solids' volumes there sum
-/// beyond the cell's by more than rounding); a smaller one fits in the cells' free volume and is
-/// not detected.
+/// Later surfaces win where solids overlap, as in the sphere-box case, when the surfaces do not
+/// cross: a solid inside another takes its volume from it (and one inside a later solid is buried
+/// in it), disjoint ones add up; the labelled partition is detail::later_wins_partition.
+/// Surfaces that cross or touch are refused: their later-wins volumes would need the meshes'
+/// intersection curves, which are not computed.
 /// \throw UsageError when `surfaces` is empty, a name repeats or is "background", or as
 ///        fitted_grid.
 /// \throw InputError with one line naming the source and the first edge (its two end points) of
-///        a mesh that is open or inconsistently oriented (metric::first_open_edge); naming the cell
-///        and the two sources where solids overlap; when a mesh has no faces or encloses a
-///        negative volume (normals pointing inward).
+///        a mesh that is open or inconsistently oriented (metric::first_open_edge); naming the two
+///        sources and a point where two surfaces cross or touch; when a mesh has no faces or
+///        encloses a negative volume (normals pointing inward).
 Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
                           const SurfaceGridOptions& options = {});
+
+/// The interface mesh of the partition `surfaces` make (detail::later_wins_partition): every
+/// surface's faces with the materials on their two sides (k + 1 for surfaces[k], 0 for the
+/// background), the faces buried in later solids left out. What surface_fractions measures, and
+/// the true surface the distance to the truth is measured against (api::read_truth).
+/// \throw UsageError and InputError as surface_fractions (but for the grid).
+Reconstruction surface_partition(const std::vector<NamedSurface>& surfaces);
 
 /// The same on a given 3D `grid` (another problem's, uniform or rectilinear): the solids' parts
 /// outside it are not counted (the metric drops faces beyond its footprint and fills the layers

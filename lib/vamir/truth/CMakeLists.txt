@@ -5,7 +5,6 @@ add_library(vamir_truth STATIC
   face_tree.cpp
   interface_distance.cpp
   surface_samples.cpp
-  truth_surface.cpp
 )
 target_link_libraries(vamir_truth PUBLIC vamir_model PRIVATE vamir_cases)
 vamir_library(vamir_truth)

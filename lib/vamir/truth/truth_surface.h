@@ -2,7 +2,6 @@
 // The true interfaces a reconstruction is measured against: the surfaces the fractions came from,
 // each piece labelled with the two materials it separates, as a reconstruction's faces are.
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "vamir/fractions.h"
@@ -27,17 +26,6 @@ struct TruthSurface {
   Reconstruction mesh;
   std::vector<TruthSphere> spheres;
 };
-
-/// One closed solid of the truth: the region of `material` bounded by `mesh`.
-struct TruthSolid {
-  MaterialId material = 0;
-  const Reconstruction* mesh = nullptr;  ///< closed, 3D; its face materials are ignored
-};
-
-/// The truth of disjoint closed solids in a background: every solid's faces separate its material
-/// from `background` (what generate mesh writes: cases::surface_fractions).
-/// \throw UsageError when a solid has no mesh or is not 3D, or a material is below 0.
-TruthSurface solids_truth(std::span<const TruthSolid> solids, MaterialId background);
 
 /// The unordered pair of materials a face separates, lower id first: the key the distances are
 /// grouped by.
