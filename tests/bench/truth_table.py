@@ -20,7 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 MESHES = os.path.join(HERE, "..", "..", "data", "meshes")
 ORDER = ["explicit", "levelset", "plic", "isosurface", "isosurface-iterated", "discrete"]
 FAST = [s for s in ORDER if s != "levelset"]
-LEVELSET_STEPS = 60
+LEVELSET_STEPS = 20
 DEFAULT_DENSITY = 8
 
 
@@ -121,16 +121,17 @@ def load_rows(outdir, name, res):
 
 
 def print_tables(outdir):
-    print("| input | strategy | E | mean | p95 | max (two-sided Hausdorff) | seconds |")
-    print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
+    print("| input | strategy | E | mean | p95 | max (two-sided Hausdorff) | mean, model units | seconds |")
+    print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
     for name, res, _ in inputs(outdir):
         for r in load_rows(outdir, name, res):
             d = r["truth"]["all"]["two_sided"]
             label = r["name"] + (" (%d steps)" % LEVELSET_STEPS if r["name"] == "levelset" else "")
-            print("| %s %d^3 | %s | %.3g%% | %.3g | %.3g | %.3g | %.1f |" % (
+            print("| %s %d^3 | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
                 name, res, label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
-                d["max_cells"], r["seconds"]))
-    print("\nDistances in cell widths, all material pairs pooled, both directions.\n")
+                d["max_cells"], d["mean"], r["seconds"]))
+    print("\nDistances in cell widths but for the model-unit column, all material pairs pooled, "
+          "both directions.\n")
     print("| icosphere 48^3 | samples per cell | mean | p95 | max | change of the largest |")
     print("| --- | ---: | ---: | ---: | ---: | ---: |")
     for strategy in ("explicit", "plic"):
