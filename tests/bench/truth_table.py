@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The distance to the truth for the README: every strategy on an icosphere of 20480 triangles at
 48^3, the bundled meshes (data/meshes: cow, genus 0; eight, genus 2) at 32^3 and 64^3, and the
-`spheres` case at 64^3 against its exact spheres. Runs `vamir generate mesh`, `vamir compare
+cases `spheres` (64^3), `bubble` (32^3) and `letter-a` (20^2) against their exact models. Runs `vamir generate mesh`, `vamir compare
 --truth ... --json` and, for the stability check, `vamir score --samples-per-cell` at twice the
 default density on the icosphere's explicit and PLIC meshes; then prints the tables.
 
@@ -71,6 +71,8 @@ def inputs(outdir):
         for mesh in ("cow", "eight"):
             rows.append((mesh, res, os.path.abspath(os.path.join(MESHES, mesh + ".off"))))
     rows.append(("spheres", 64, "case:spheres"))
+    rows.append(("bubble", 32, "case:bubble"))
+    rows.append(("letter-a", 20, "case:letter-a"))
     return rows
 
 
@@ -82,7 +84,7 @@ def run(vamir, outdir):
             stem = os.path.join(outdir, "%s-%d" % (name, res))
             fractions = stem + ".vti"
             if not os.path.exists(fractions):
-                generate = ([vamir, "generate", "spheres", "--res", str(res)] if name == "spheres"
+                generate = ([vamir, "generate", name, "--res", str(res)] if truth.startswith("case:")
                             else [vamir, "generate", "mesh", "--from", truth, "--res", str(res)])
                 subprocess.run(generate + ["-o", fractions], check=True)
             compare = [vamir, "compare", fractions, "--truth", truth, "--json"]
@@ -127,8 +129,8 @@ def print_tables(outdir):
         for r in load_rows(outdir, name, res):
             d = r["truth"]["all"]["two_sided"]
             label = r["name"] + (" (%d steps)" % LEVELSET_STEPS if r["name"] == "levelset" else "")
-            print("| %s %d^3 | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
-                name, res, label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
+            print("| %s %d^%d | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
+                name, res, 2 if name == "letter-a" else 3, label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
                 d["max_cells"], d["mean"], r["seconds"]))
     print("\nDistances in cell widths but for the model-unit column, all material pairs pooled, "
           "both directions.\n")
