@@ -1,5 +1,6 @@
-// `vamir compare FILE [--strategies a,b,...] [--truth SPEC ...] [--json] [--plot OUT.png]
-//  [--render DIR] [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]`
+// `vamir compare FILE [--strategies a,b,...] [--truth SPEC ... [--samples-per-cell S]] [--json]
+//  [--plot OUT.png] [--render DIR] [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T]
+//  [--max-sweeps N] [--tolerance E]`
 #include <unistd.h>
 
 #include <cstdio>

@@ -1,6 +1,6 @@
 // `vamir generate CASE [--res N] [--materials K] [--seed S] -o FILE [--format F] [--layout L]`
-// `vamir generate mesh --from SURFACE [--from SURFACE ...] [--res N] [--padding P | --grid G] -o
-// FILE` FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
+// `vamir generate mesh --from SURFACE [--from SURFACE ...] [--res N] [--padding P | --grid G]
+//  -o FILE`. FILE: .vtk, .vti, .vtr (fraction_io.h), .npy (npy_io.h) or .vdb (vdb_fractions.h).
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>

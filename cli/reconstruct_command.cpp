@@ -1,6 +1,6 @@
-// `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv] [--truth
-// SPEC ...]
-//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
+// `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
+//  [--truth SPEC ... [--samples-per-cell S]] [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T]
+//  [--max-sweeps N] [--tolerance E]
 //  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
 //  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`, or `vamir reconstruct FILE1 FILE2 ... |
 //  SERIES.pvd -o OUT_{time}.vtp`: the facade's reconstruct (api/reconstruct.h) and its output
