@@ -23,6 +23,7 @@ pybind11_add_module(vamir_python MODULE
   src/reconstruct_bindings.cpp
   src/score_bindings.cpp
   src/evolution_bindings.cpp
+  src/truth_bindings.cpp
 )
 target_link_libraries(vamir_python PRIVATE vamir::vamir)
 vamir_warnings(vamir_python)

@@ -13,5 +13,6 @@ void bind_reconstruction(py::module_& m);  ///< reconstruction_bindings.cpp
 void bind_score(py::module_& m);           ///< score_bindings.cpp
 void bind_reconstruct(py::module_& m);     ///< reconstruct_bindings.cpp
 void bind_evolution(py::module_& m);       ///< evolution_bindings.cpp
+void bind_truth(py::module_& m);           ///< truth_bindings.cpp
 
 }  // namespace vamir::python

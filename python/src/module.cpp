@@ -17,4 +17,5 @@ PYBIND11_MODULE(vamir, m) {
   bind_score(m);
   bind_reconstruct(m);
   bind_evolution(m);
+  bind_truth(m);
 }
