@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "vamir/cases/common.h"
-#include "vamir/cases/surface_fractions_nesting.h"
+#include "vamir/cases/detail/surface_fractions_nesting.h"
 #include "vamir/error.h"
 #include "vamir/metric/score.h"
 

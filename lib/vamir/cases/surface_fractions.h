@@ -48,7 +48,7 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 Problem surface_fractions(const std::vector<NamedSurface>& surfaces,
                           const SurfaceGridOptions& options = {});
 
-/// The interface mesh of the partition `surfaces` make (detail::later_wins_partition): every
+/// The interface mesh of the partition `surfaces` make (detail/surface_fractions_nesting.h): every
 /// surface's faces with the materials on their two sides (k + 1 for surfaces[k], 0 for the
 /// background), the faces buried in later solids left out. What surface_fractions measures, and
 /// the true surface the distance to the truth is measured against (api::read_truth).

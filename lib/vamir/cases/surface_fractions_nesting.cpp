@@ -1,4 +1,4 @@
-#include "vamir/cases/surface_fractions_nesting.h"
+#include "vamir/cases/detail/surface_fractions_nesting.h"
 
 #include <algorithm>
 #include <cmath>
