@@ -1,5 +1,6 @@
 // `vamir reconstruct FILE [--strategy explicit] -o MESH [--report R.json] [--trace T.csv]
-//  [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T] [--max-sweeps N] [--tolerance E]
+//  [--truth SPEC ... [--samples-per-cell S]] [--seed S] [--D 5] [--alpha A] [--beta B] [--tau T]
+//  [--max-sweeps N] [--tolerance E]
 //  [--fields NAME,...] [--split-regions DIR [--split-format ply|obj|stl]] [--save-levelsets
 //  OUT.vdb] [--time all|T1,T2,... -o OUT_{time}.vtp]`, or `vamir reconstruct FILE1 FILE2 ... |
 //  SERIES.pvd -o OUT_{time}.vtp`: the facade's reconstruct (api/reconstruct.h) and its output
@@ -8,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -18,6 +20,7 @@
 #include "progress.h"
 #include "report.h"
 #include "series.h"
+#include "truth_options.h"
 #include "vamir/analysis/split_regions.h"
 #include "vamir/error.h"
 #include "vamir/output_transaction.h"
@@ -39,6 +42,7 @@ struct ReconstructArguments {
   std::string split_format = "ply";
   ReadOptions input_options;
   EvolutionArguments evolution;
+  TruthArguments truth;
 };
 
 void check_outputs(const ReconstructArguments& args) {
@@ -92,6 +96,8 @@ std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cm
     throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input +
                      " is 2D");
   check_result_path(args.output, args.result_file, &problem);
+  std::optional<TruthSurface> truth;
+  if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs);
 
   const ReconstructResult result = reconstruct(problem, options);
   progress.finish();
@@ -107,6 +113,9 @@ std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cm
   write_result(problem, result, outputs.file(args.output), args.result_file);
   if (!args.trace.empty()) write_trace(result.trace, outputs.file(args.trace));
   const double write_seconds = seconds_since(start);
+  std::optional<InterfaceDistance> distance;
+  if (truth)
+    distance = interface_distance(problem.grid, result.reconstruction, *truth, args.truth.distance);
 
   if (!args.report.empty()) {
     nlohmann::json report = reconstruct_json(problem, result);
@@ -114,6 +123,7 @@ std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cm
     report["output"] = args.output;
     report["seconds"]["read"] = read_seconds;
     report["seconds"]["write"] = write_seconds;
+    if (distance) report["truth"] = distance_json(problem, *distance, args.truth.distance);
     outputs.write(args.report, [&](std::ostream& out) { out << std::setw(2) << report << "\n"; });
   }
   const Score& s = result.score;
@@ -121,6 +131,7 @@ std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cm
   summary << args.output << ": " << s.faces << " faces, " << s.vertices << " vertices, "
           << result.iterations << " iterations; E = " << std::setprecision(4) << 100 * s.e_mixed
           << "% (metric), max " << 100 * s.e_max << "%, open edges " << s.open_edges << "\n";
+  if (distance) print_distance(summary, problem, *distance);
   return summary.str();
 }
 
@@ -180,6 +191,7 @@ void add_reconstruct_command(CLI::App& app) {
   cmd->add_option("--save-levelsets", args->save_levelsets,
                   "levelset: write the final level sets, one FloatGrid per material (.vdb)");
   add_evolution_options(cmd, args->evolution);
+  add_truth_options(cmd, args->truth);
   cmd->callback([args, cmd] { run_reconstruct(*args, *cmd); });
 }
 

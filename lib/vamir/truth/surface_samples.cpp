@@ -1,0 +1,83 @@
+#include "vamir/truth/detail/surface_samples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace vamir::inline truth::detail {
+namespace {
+
+int pieces(double length, double spacing) { return std::max(1, int(std::ceil(length / spacing))); }
+
+void sample_segment(const Vec3& a, const Vec3& b, double spacing, Samples& out) {
+  const double length = norm(b - a);
+  const int m = pieces(length, spacing);
+  for (int k = 0; k < m; ++k) {
+    out.points.push_back(a + ((k + 0.5) / m) * (b - a));
+    out.weights.push_back(length / m);
+  }
+  for (const Vec3& end : {a, b}) {
+    out.points.push_back(end);
+    out.weights.push_back(0);
+  }
+}
+
+// The centroids of the m^2 similar triangles of the lattice a + (i/m) ab + (j/m) ac, each
+// weighted its area (the midpoint rule), and the face's corners with no weight: the distance from
+// a flat face to a convex surface peaks there, so the maximum sees them without biasing the mean.
+void sample_triangle(const TreeFace& f, double spacing, Samples& out) {
+  const Vec3 ab = f.b - f.a, ac = f.c - f.a;
+  const double area = norm(cross(ab, ac)) / 2;
+  const double longest = std::max({norm(ab), norm(ac), norm(f.c - f.b)});
+  const int m = pieces(longest, spacing);
+  const double share = area / (double(m) * m);
+  const auto at = [&](double i, double j) { return f.a + (i / m) * ab + (j / m) * ac; };
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i + j < m; ++i) {
+      out.points.push_back(at(i + 1.0 / 3, j + 1.0 / 3));
+      out.weights.push_back(share);
+      if (i + j + 2 > m) continue;
+      out.points.push_back(at(i + 2.0 / 3, j + 2.0 / 3));
+      out.weights.push_back(share);
+    }
+  for (const Vec3& corner : {f.a, f.b, f.c}) {
+    out.points.push_back(corner);
+    out.weights.push_back(0);
+  }
+}
+
+}  // namespace
+
+void sample_face(const TreeFace& face, double spacing, Samples& out) {
+  if (face.c == face.b)
+    sample_segment(face.a, face.b, spacing, out);
+  else
+    sample_triangle(face, spacing, out);
+}
+
+void sample_sphere(const TruthSphere& sphere, int dimension, double spacing, Samples& out) {
+  const double r = sphere.radius;
+  const double tau = 2 * std::numbers::pi;
+  if (dimension == 2) {
+    const int n = pieces(tau * r, spacing);
+    for (int k = 0; k < n; ++k) {
+      const double phi = tau * (k + 0.5) / n;
+      out.points.push_back(sphere.centre + Vec3{r * std::cos(phi), r * std::sin(phi), 0});
+      out.weights.push_back(tau * r / n);
+    }
+    return;
+  }
+  const int bands = pieces(2 * r, spacing), sectors = pieces(tau * r, spacing);
+  const double weight = 2 * tau * r * r / (double(bands) * sectors);
+  for (int b = 0; b < bands; ++b) {
+    const double z = -r + 2 * r * (b + 0.5) / bands;
+    const double ring = std::sqrt(std::max(0.0, r * r - z * z));
+    for (int s = 0; s < sectors; ++s) {
+      const double phi = tau * (s + 0.5) / sectors;
+      out.points.push_back(sphere.centre + Vec3{ring * std::cos(phi), ring * std::sin(phi), z});
+      out.weights.push_back(weight);
+    }
+  }
+}
+
+}  // namespace vamir::inline truth::detail
