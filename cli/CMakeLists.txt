@@ -8,6 +8,7 @@ add_executable(vamir
   info_command.cpp
   input.cpp
   interrupt.cpp
+  limit_options.cpp
   plot_command.cpp
   reconstruct_command.cpp
   render_command.cpp

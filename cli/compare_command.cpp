@@ -16,6 +16,7 @@
 #include "interrupt.h"
 #include "compare_table.h"
 #include "report.h"
+#include "vamir/api/memory_estimate.h"
 #include "vamir/api/registry.h"
 #include "vamir/strategy/compare.h"
 #include "vamir/error.h"
@@ -91,7 +92,12 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
     throw UsageError("--plot " + args.plot + ": the chart is written as PNG; name it .png.");
   const StrategyRegistry registry = default_registry();
 
-  const Problem problem = read_problem(args.input, args.input_options);
+  ReadOptions read = args.input_options;
+  read.memory.bytes_per_cell_after = reconstruct_bytes_per_cell;
+  const Problem problem = read_problem(args.input, read);
+  ReconstructOptions estimate = run;
+  estimate.memory = args.input_options.memory;
+  check_reconstruct_memory(problem, estimate);
   if (!args.render.empty() && problem.grid.dimension != 2)
     throw UsageError("--render draws 2D problems only; " + args.input + " is 3D.");
 

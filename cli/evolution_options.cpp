@@ -1,12 +1,15 @@
 #include "evolution_options.h"
 
+#include "limit_options.h"
+#include "vamir/limits.h"
+
 namespace vamir::cli {
 
 void add_evolution_options(CLI::App* cmd, EvolutionArguments& a) {
-  cmd->add_option("--seed", a.random_seed, "Seed of every random choice")->capture_default_str();
+  add_seed_option(cmd, a.random_seed, "Seed of every random choice");
   cmd->add_option("-D,--D", a.seed.subdivisions, "Subcells per cell axis (paper: D = 5)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 64));
+      ->check(CLI::Range(1, max_subdivisions));
   cmd->add_option(
          "--noise-floor", a.seed.noise_floor,
          "Fractions below this are solver haze: set aside before the Seed, so the material "

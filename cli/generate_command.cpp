@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "input.h"
+#include "limit_options.h"
 #include "vamir/cases/cases.h"
 #include "vamir/cases/surface_fractions.h"
 #include "vamir/error.h"
@@ -108,14 +109,16 @@ void add_generate_command(CLI::App& app) {
                   "Cells per axis (0: the case's default; heightfield scales x and y)")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--materials", args->options.materials,
-                  "Number of materials for voronoi (0: default 8)")
+                  "Number of materials for voronoi (0: default 8; at most " +
+                      std::to_string(max_voronoi_sites) + ")")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
   cmd->add_option("--from", args->surfaces,
                   "mesh: a closed surface file (repeat for more materials)");
   cmd->add_option("--padding", args->padding,
                   "mesh: cells of background beyond the surfaces on each side")
       ->check(CLI::Range(0, std::numeric_limits<int>::max()));
-  cmd->add_option("--seed", args->options.random_seed, "Random seed of the random cases (voronoi)");
+  add_seed_option(cmd, args->options.random_seed, "Random seed of the random cases (voronoi)");
+  add_memory_option(cmd, args->options.memory);
   cmd->add_option("-o,--output", args->output,
                   "Output fraction file (.vtk, .vti, .vtr, .npy or .vdb)")
       ->required();

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <vector>
 
+#include "limit_options.h"
 #include "series.h"
 #include "vamir/error.h"
 #include "vamir/io/npy_io.h"
@@ -54,6 +55,7 @@ void add_input_options(CLI::App* command, ReadOptions& options, TimeSeries times
         options.origin = axis_values(text, "--origin", NpyReadOptions{}.origin);
       },
       ".npy input: the grid's lowest corner X, or X,Y[,Z] (default 0)");
+  add_memory_option(command, options.memory);
   const std::string name = command->get_name();
   command->add_option_function<std::string>(
       "--time",

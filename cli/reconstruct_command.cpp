@@ -69,11 +69,14 @@ void reconstruct_one(const ReconstructArguments& args, const CLI::App& cmd) {
   options.strategy = args.strategy;
   options.registry = &registry;
   options.cancel = interrupt_flag();
+  options.memory = args.input_options.memory;
   const ProgressBar progress(int(find_parameter(check_options(options), "max_sweeps").value_or(0)));
   options.progress = [&](const TracePoint& t) { progress(t); };
 
   auto start = std::chrono::steady_clock::now();
-  const Problem problem = read_problem(args.input, args.input_options);
+  ReadOptions read = args.input_options;
+  read.memory.bytes_per_cell_after = reconstruct_bytes_per_cell;
+  const Problem problem = read_problem(args.input, read);
   const double read_seconds = seconds_since(start);
   if (!args.split_directory.empty() && problem.grid.dimension != 3)
     throw UsageError("--split-regions writes closed surfaces of 3D regions; " + args.input +

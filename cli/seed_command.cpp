@@ -6,8 +6,10 @@
 
 #include "commands.h"
 #include "input.h"
+#include "limit_options.h"
 #include "report.h"
 #include "vamir/analysis/split_regions.h"
+#include "vamir/api/memory_estimate.h"
 #include "vamir/stopwatch.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
@@ -103,7 +105,13 @@ void run_seed(const SeedArguments& args) {
   check_output(args.output);
   Stopwatch clock;
   Timings t;
-  const Problem problem = read_problem(args.input, args.input_options);
+  ReadOptions read = args.input_options;
+  read.memory.bytes_per_cell_after = reconstruct_bytes_per_cell;
+  const Problem problem = read_problem(args.input, read);
+  ReconstructOptions estimate;
+  estimate.seed = args.options;
+  estimate.memory = args.input_options.memory;
+  check_reconstruct_memory(problem, estimate);
   if (!args.surfaces.empty() && problem.grid.dimension != 3)
     throw UsageError("--surfaces writes closed 3D surfaces, but " + args.input + " is 2D");
   t.read = clock.lap();
@@ -132,9 +140,8 @@ void add_seed_command(CLI::App& app) {
   add_input_options(cmd, args->input_options);
   cmd->add_option("-D,--D,--subdivisions", args->options.subdivisions, "Subcells per cell axis")
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.random_seed,
-                  "Seed of the quenched Potts model's random choices")
-      ->capture_default_str();
+  add_seed_option(cmd, args->options.random_seed,
+                  "Seed of the quenched Potts model's random choices");
   cmd->add_option("--potts-sweeps", args->options.max_sweeps, "Cap on quenched Potts sweeps")
       ->capture_default_str();
   cmd->add_option("--noise-floor", args->options.noise_floor,

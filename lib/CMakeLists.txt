@@ -5,10 +5,13 @@
 # Grid, fractions, problem, validation, the plain Reconstruction, atomic output.
 add_library(vamir_model STATIC
   vamir/atomic_file.cpp
+  vamir/budget.cpp
   vamir/box_lattice.cpp
   vamir/fractions.cpp
   vamir/grid.cpp
   vamir/problem.cpp
+  vamir/regular_file.cpp
+  vamir/utf8.cpp
   vamir/validate.cpp
 )
 target_include_directories(vamir_model PUBLIC

@@ -10,6 +10,7 @@ function(vamir_test name)
 endfunction()
 
 vamir_test(model_test vamir::vamir)
+vamir_test(input_limits_test vamir::vamir)
 vamir_test(cases_test vamir::vamir)
 vamir_test(surface_fractions_test vamir::vamir)
 vamir_test(case_table_test vamir::vamir)
@@ -60,6 +61,8 @@ set_tests_properties(cli_openfoam_test PROPERTIES LABELS e2e TIMEOUT 600)
 
 add_test(NAME cli_interrupt_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_interrupt_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_hygiene_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_hygiene_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_hygiene_test PROPERTIES LABELS e2e TIMEOUT 600)
 
 # The layout rules of docs/ARCHITECTURE.md on the source tree.
 add_test(NAME layout_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.py)

@@ -269,7 +269,7 @@ TEST(Cases, RefusesAbsurdSizesBeforeAllocating) {
   EXPECT_THROW(generate_case("letter-a", {.resolution = 20000}), UsageError);
   EXPECT_THROW(generate_case("heightfield", {.resolution = 6000}), UsageError);
   EXPECT_THROW(generate_case("voronoi", {.resolution = 4, .materials = -1}), UsageError);
-  EXPECT_THROW(generate_case("voronoi", {.resolution = 4, .materials = int(max_materials) + 1}),
+  EXPECT_THROW(generate_case("voronoi", {.resolution = 4, .materials = max_voronoi_sites + 1}),
                UsageError);
   EXPECT_THROW(generate_case("junction", {.materials = 3}), UsageError);
   EXPECT_NO_THROW(generate_case("junction", {.resolution = 4, .materials = 4}));

@@ -1,5 +1,6 @@
 // The topology pipeline and the Seed (paper sections 3 and 4).
 #include "vamir/topology/seed.h"
+#include "vamir/limits.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -187,7 +188,7 @@ TEST(Marching, AmbiguousEntryLeavesTheCellUninitialized) {
 TEST(Seed, RejectsBadOptions) {
   const Problem p = cells_problem(2, {1, 1, 1}, {pure(A)});
   EXPECT_THROW(seed(p, {.subdivisions = 0}), UsageError);
-  EXPECT_THROW(seed(p, {.subdivisions = 65}), UsageError);
+  EXPECT_THROW(seed(p, {.subdivisions = max_subdivisions + 1}), UsageError);
   EXPECT_THROW(seed(p, {.max_sweeps = -1}), UsageError);
 }
 

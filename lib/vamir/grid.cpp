@@ -46,7 +46,38 @@ void check_increasing(const std::vector<double>& x, int axis, const std::string&
   }
 }
 
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+void check_axis_range(const std::vector<double>& x, int axis, const std::string& source) {
+  double magnitude = 0;
+  for (const double v : x) magnitude = std::max(magnitude, std::abs(v));
+  if (!(magnitude <= max_coordinate))
+    throw InputError(source + ": a " + axis_name(axis) + " coordinate is " +
+                     number(std::abs(x.front()) > std::abs(x.back()) ? x.front() : x.back()) +
+                     "; the rule is coordinates within +-" + number(max_coordinate));
+  const double least = std::max(min_spacing, min_relative_spacing * magnitude);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    const double width = x[i + 1] - x[i];
+    if (!(width >= least))
+      throw InputError(source + ": cell " + std::to_string(i) + " along " + axis_name(axis) +
+                       " is " + number(width) + " wide (" + number(x[i]) + " to " +
+                       number(x[i + 1]) + "); the rule is widths of at least " +
+                       number(min_spacing) + " and " + number(min_relative_spacing) +
+                       " times the largest coordinate's magnitude");
+  }
+}
+
 }  // namespace
+
+void check_geometry_range(const Grid& grid, const std::string& source) {
+  for (int axis = 0; axis < grid.dimension; ++axis)
+    check_axis_range(grid.nodes[axis], axis, source);
+}
 
 double Grid::domain_volume() const {
   const Box b = bounds();
@@ -69,7 +100,8 @@ int Grid::locate(int axis, double x) const {
   return std::clamp(i, 0, int(n.size()) - 2);
 }
 
-Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing) {
+Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing,
+                       const std::string& source) {
   if (dimension == 2) {
     cells[2] = 1;
     origin.z = 0;
@@ -97,7 +129,9 @@ Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing
     nodes[axis].resize(cells[axis] + 1);
     for (int i = 0; i <= cells[axis]; ++i) nodes[axis][i] = origin[axis] + i * spacing[axis];
   }
-  return Grid{dimension, std::move(nodes)};
+  Grid grid{dimension, std::move(nodes)};
+  check_geometry_range(grid, source);
+  return grid;
 }
 
 Grid make_grid(int dimension, std::array<std::vector<double>, 3> nodes, const std::string& source) {
@@ -106,7 +140,9 @@ Grid make_grid(int dimension, std::array<std::vector<double>, 3> nodes, const st
   if (dimension == 2) nodes[2] = {0.0, 1.0};
   check_size(nodes, source);
   for (int axis = 0; axis < 3; ++axis) check_increasing(nodes[axis], axis, source);
-  return Grid{dimension, std::move(nodes)};
+  Grid grid{dimension, std::move(nodes)};
+  check_geometry_range(grid, source);
+  return grid;
 }
 
 }  // namespace vamir

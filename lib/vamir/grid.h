@@ -59,12 +59,21 @@ struct Grid {
 };
 
 /// A uniform grid of `cells` cells of size `spacing` from `origin` (in 2D pass cells[2] = 1; the
-/// z spacing and origin are then ignored). \throw InputError on absurd sizes (see limits.h).
-Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing);
+/// z spacing and origin are then ignored). \throw InputError on absurd sizes (see limits.h) or
+/// geometry outside the range of check_geometry_range, naming `source`.
+Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing,
+                       const std::string& source = "the grid");
 
 /// A rectilinear grid from node coordinates; in 2D `nodes[2]` is ignored and set to {0, 1}.
 /// \throw InputError naming the axis and position when coordinates are not finite and strictly
-/// increasing, or the size is absurd. `source` names the file (or case) for the message.
+/// increasing, the size is absurd, or the geometry is outside the range of check_geometry_range.
+/// `source` names the file (or case) for the message.
 Grid make_grid(int dimension, std::array<std::vector<double>, 3> nodes, const std::string& source);
+
+/// Checks the grid's geometry against the range of limits.h (min_spacing, max_coordinate,
+/// min_relative_spacing) on its dim axes: coordinates within +-1e150, cell widths at least 1e-200
+/// and 1e-10 of the axis's largest coordinate magnitude.
+/// \throw InputError naming `source`, the axis, the cell and its coordinates.
+void check_geometry_range(const Grid& grid, const std::string& source);
 
 }  // namespace vamir

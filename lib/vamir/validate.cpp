@@ -7,6 +7,7 @@
 
 #include "vamir/error.h"
 #include "vamir/limits.h"
+#include "vamir/utf8.h"
 
 namespace vamir {
 namespace {
@@ -67,6 +68,8 @@ void check_shape(const Problem& problem, const std::string& source) {
   if (std::int64_t(problem.materials.size()) > max_materials)
     throw InputError(source + ": " + std::to_string(problem.materials.size()) +
                      " materials, more than the " + std::to_string(max_materials) + " supported");
+  for (std::size_t m = 0; m < problem.materials.size(); ++m)
+    check_material_name(problem.materials[m], source, "the name of material " + std::to_string(m));
   for (const auto& field : problem.fields)
     if (CellIndex(field.values.size()) != problem.grid.cell_count())
       throw InputError(source + ": cell field '" + field.name + "' has " +

@@ -26,7 +26,8 @@ struct ValidationOptions {
 
 /// Checks and repairs `problem` in place. Rules: there is one fraction list per cell; material
 /// ids are within the names; every fraction is finite and within options.solver_tolerance of
-/// [0, 1]; each cell's fractions sum to 1 within options.solver_tolerance. Fractions outside
+/// [0, 1]; each cell's fractions sum to 1 within options.solver_tolerance; material names are
+/// non-empty, valid UTF-8 (utf8.h). Fractions outside
 /// [0, 1] are clipped to it, and a cell whose clipped fractions sum to more than 4 machine
 /// epsilons from 1 is rescaled to sum 1. Returns what was changed and also adds it to
 /// problem.validation, so a problem carries the repairs made since it was read.

@@ -6,6 +6,7 @@
 //   vamir::ReconstructResult result = vamir::reconstruct(problem, {.strategy = "explicit"});
 //   std::cout << result.score.e_mixed;  // the metric's E, from the output mesh alone
 //   vamir::write_result(problem, result, "case.vtp");
+#include "vamir/api/memory_estimate.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/api/reconstruct.h"
 #include "vamir/api/registry.h"

@@ -20,6 +20,8 @@
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
 #include "vamir/limits.h"
+#include "vamir/regular_file.h"
+#include "vamir/utf8.h"
 #include "vamir/validate.h"
 
 namespace vamir::levelset {
@@ -97,16 +99,7 @@ void check_header(const std::string& bytes, const std::string& path) {
 }
 
 VdbContents read_contents(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(
-        path + ": " +
-        (std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file"));
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  std::string bytes{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-  if (file.bad())
-    throw InputError(path + ": reading the file failed (" + std::strerror(errno) + ")");
+  std::string bytes = read_regular_file(path);
   check_header(bytes, path);
   // OpenVDB reads past the end of a cut file into values it never checks (string lengths, block
   // sizes); a stream that throws at its end stops it at the first such read.
@@ -145,6 +138,9 @@ VdbContents read_contents(const std::string& path) {
     contents.material_names.push_back(prefixed       ? name.substr(material_prefix.size())
                                       : name.empty() ? "material_" + std::to_string(m)
                                                      : name);
+    check_material_name(contents.material_names.back(), path,
+                        "material name of grid " +
+                            std::to_string(contents.materials.size() + contents.fields.size() - 1));
   }
   std::set<std::string> seen;
   for (const auto& name : contents.material_names)
@@ -217,7 +213,8 @@ int dimension_of(const VdbContents& c, const openvdb::CoordBBox& box, const std:
 
 /// The grid of the domain's voxels, checked against limits.h before anything is allocated.
 Grid voxel_grid(const openvdb::CoordBBox& box, const AxisMap& map, int dimension,
-                std::int64_t materials, const std::string& path) {
+                std::int64_t materials, std::int64_t fields, const MemoryLimit& memory,
+                const std::string& path) {
   std::array<std::vector<double>, 3> nodes;
   std::int64_t cells = 1;
   for (int a = 0; a < 3; ++a) {
@@ -235,6 +232,13 @@ Grid voxel_grid(const openvdb::CoordBBox& box, const AxisMap& map, int dimension
                      std::to_string(cells) + " voxels exceed the limits of " +
                      std::to_string(max_materials) + " materials and " +
                      std::to_string(max_dense_values) + " values");
+  // A sparse tree can declare a dense domain in a few bytes (one active tile covers 4096^3
+  // voxels): the dense problem it becomes is charged before it is allocated.
+  MemoryBudget budget(memory);
+  budget.charge_cells(cells, 8, path);
+  budget.charge(saturating_product(cells, 16 * materials + 8 * fields), path,
+                std::to_string(materials) + " material and " + std::to_string(fields) +
+                    " field grids over " + std::to_string(cells) + " voxels");
   for (int a = 0; a < 3; ++a) {
     const int n = box.max()[a] - box.min()[a] + 1;
     for (int i = 0; i <= n; ++i)
@@ -295,7 +299,7 @@ openvdb::FloatGrid::Ptr new_grid(const std::string& name, const openvdb::math::T
 
 }  // namespace
 
-Problem read_vdb_fractions(const std::string& path) {
+Problem read_vdb_fractions(const std::string& path, const MemoryLimit& memory) {
   initialize_openvdb();
   const VdbContents contents = read_contents(path);
   check_same_transforms(contents, path);
@@ -305,7 +309,8 @@ Problem read_vdb_fractions(const std::string& path) {
   const int dimension = dimension_of(contents, box, path);
 
   Problem p;
-  p.grid = voxel_grid(box, map, dimension, std::int64_t(contents.materials.size()), path);
+  p.grid = voxel_grid(box, map, dimension, std::int64_t(contents.materials.size()),
+                      std::int64_t(contents.fields.size()), memory, path);
   p.materials = contents.material_names;
   const CellIndex cells = p.grid.cell_count();
   const auto voxel = [&](CellIndex c) {

@@ -28,6 +28,7 @@
 // `vf_`, the material grids are named `vf_<name>` so that they read back as materials.
 #include <string>
 
+#include "vamir/budget.h"
 #include "vamir/problem.h"
 
 namespace vamir::levelset {
@@ -39,7 +40,8 @@ namespace vamir::levelset {
 /// translations, the domain exceeds limits.h (cells per axis, cells, materials, dense values),
 /// two grids give the same material, `vamir_dimension` is not 2 or 3 (or 2 with more than one
 /// layer of voxels), or the fractions break a rule (the message then names the cell).
-Problem read_vdb_fractions(const std::string& path);
+/// The dense problem of the domain is charged to `memory` (budget.h) before it is allocated.
+Problem read_vdb_fractions(const std::string& path, const MemoryLimit& memory = {});
 
 /// Writes `problem` as a .vdb file of FloatGrids through write_atomically (see above for the
 /// names). \throw UsageError when the grid is not uniform (a VDB transform is one scale per axis);

@@ -5,6 +5,7 @@ add_library(vamir_api STATIC
   evolution.cpp
   problem_files.cpp
   result_files.cpp
+  memory_estimate.cpp
   reconstruct.cpp
   series_inputs.cpp
   registry.cpp

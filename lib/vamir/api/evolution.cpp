@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "vamir/error.h"
+#include "vamir/limits.h"
 #include "vamir/levelset/level_set_evolution.h"
 #include "vamir/levelset/levelset_options.h"
 #include "vamir/mesh/active_interface.h"
@@ -54,7 +55,8 @@ class ExplicitStepper : public Stepper {
   int steps() const override { return steps_; }
   std::optional<double> tau() const override { return interface_->tau(); }
   void set_tau(double tau) override {
-    if (!(tau > 0) || !std::isfinite(tau)) throw UsageError("tau must be finite and > 0.");
+    if (!(tau >= min_tau) || !std::isfinite(tau))
+      throw UsageError("tau must be finite and >= 0.001.");
     interface_->set_tau(tau);
   }
 

@@ -35,13 +35,14 @@ Problem read_file(const std::string& path, const ReadOptions& options) {
     NpyReadOptions npy;
     npy.spacing = options.spacing.value_or(npy.spacing);
     npy.origin = options.origin.value_or(npy.origin);
+    npy.memory = options.memory;
     return read_npy_fractions(path, npy);
   }
   if (options.spacing || options.origin)
     throw UsageError("--spacing and --origin (a spacing or origin to read with) apply to .npy "
                      "inputs only; " + path + " carries its own grid");
-  if (ext == ".vdb") return levelset::read_vdb_fractions(path);
-  return read_fractions(path);
+  if (ext == ".vdb") return levelset::read_vdb_fractions(path, options.memory);
+  return read_fractions(path, options.memory);
 }
 
 }  // namespace

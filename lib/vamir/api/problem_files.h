@@ -24,6 +24,10 @@ struct ReadOptions {
   /// OpenFOAM case directories: the time directory to read, by name or value ("0.10" finds 0.1),
   /// or "latest". Unset: the latest time.
   std::optional<std::string> time;
+  /// Every file reader: the memory limit and the run's cost per cell after reading (budget.h),
+  /// checked against the sizes the file declares before they are allocated. Default: the
+  /// default_memory_limit() and nothing after reading.
+  MemoryLimit memory;
 };
 
 /// A problem with what reading it involved beyond the file's own values.
@@ -43,8 +47,8 @@ struct ProblemRead {
 /// volVectorField (as components _x, _y, _z) of the chosen time as cell fields; else a file by
 /// its extension (any letter case).
 /// \throw InputError as the format's reader does (one line naming the file, and the cell and the
-/// rule where a fraction is wrong); UsageError when an option is given for an input it does not
-/// apply to.
+/// rule where a fraction is wrong, or naming the estimate and the limit where the declared sizes
+/// exceed options.memory); UsageError when an option is given for an input it does not apply to.
 ProblemRead read_problem_with_report(const std::string& path, const ReadOptions& options = {});
 
 /// The times a time specification names for the input at `path`: "all" for every time directory

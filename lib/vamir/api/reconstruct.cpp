@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "vamir/api/memory_estimate.h"
 #include "vamir/api/registry.h"
 #include "vamir/stopwatch.h"
 #include "vamir/topology/seed_mesh.h"
@@ -29,6 +30,7 @@ ParameterList check_options(const ReconstructOptions& options) {
 
 ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& options) {
   const std::unique_ptr<Strategy> strategy = make_strategy(options);
+  check_reconstruct_memory(problem, options);
   throw_if_cancelled(options.cancel);
   ReconstructResult result;
   result.strategy = strategy->name();

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/metric/score.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
@@ -28,6 +29,9 @@ struct ReconstructOptions {
   /// When given and set (from any thread, or a signal handler), the run stops between stages or
   /// at the end of the current sweep by throwing Cancelled.
   const CancelFlag* cancel = nullptr;
+  /// The memory limit: a problem whose estimated peak (memory_estimate.h) exceeds it is refused
+  /// before the Seed. Default: default_memory_limit() (budget.h).
+  MemoryLimit memory;
 };
 
 /// Wall times, seconds.
@@ -70,8 +74,9 @@ ParameterList check_options(const ReconstructOptions& options);
 /// evolves the Seed with the named strategy toward the cleaned fractions and scores the result
 /// against both the given and the cleaned fractions.
 /// Deterministic for given options whatever the thread count.
-/// \throw UsageError as check_options; Cancelled when options.cancel is set; whatever the
-/// strategy throws.
+/// \throw UsageError as check_options; InputError as check_reconstruct_memory (memory_estimate.h)
+/// when the estimated peak exceeds options.memory; Cancelled when options.cancel is set; whatever
+/// the strategy throws.
 ReconstructResult reconstruct(const Problem& problem, const ReconstructOptions& options = {});
 
 }  // namespace vamir::api

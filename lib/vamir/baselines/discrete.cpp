@@ -7,11 +7,10 @@
 #include "vamir/error.h"
 #include "vamir/topology/seed_mesh.h"
 #include "vamir/topology/subcell_placement.h"
+#include "vamir/limits.h"
 
 namespace vamir::inline baselines {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

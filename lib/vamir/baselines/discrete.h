@@ -28,7 +28,8 @@ struct DiscreteOptions {
 /// rounding), and within 1/(2N) in a cell of two materials with t = 0.
 /// Statistics: mixed_cells, discrete_cells, potts_sweeps and potts_energy.
 /// Deterministic for a given random seed, whatever the thread count.
-/// \throw UsageError when subdivisions is outside 1..64 or max_sweeps < 0.
+/// \throw UsageError when subdivisions is outside 1..max_subdivisions (limits.h: 16) or
+/// max_sweeps < 0.
 Seed discrete_seed(const Problem& problem, const DiscreteOptions& options = {});
 
 /// The blocky reconstruction: seed_mesh (seed_mesh.h) of discrete_seed.

@@ -113,13 +113,19 @@ int checked_resolution(const CaseEntry& e, int requested) {
   return n;
 }
 
+// The cells of a resolution within checked_resolution's bounds.
+std::int64_t case_cells(const CaseEntry& e, int n) {
+  const std::int64_t layers = e.shape == Shape::layered ? models::heightfield_layers : 1;
+  return std::int64_t(n) * n * (e.shape == Shape::cube ? n : 1) * layers;
+}
+
 int checked_materials(const CaseEntry& e, int requested) {
   const std::string name(e.name);
   if (e.materials == 0) {
     const int k = requested == 0 ? default_voronoi_sites : requested;
-    if (k < 1 || k > max_materials)
+    if (k < 1 || k > max_voronoi_sites)
       throw UsageError("case " + name + ": the number of materials must be 1 to " +
-                       std::to_string(max_materials) + ", not " + std::to_string(k));
+                       std::to_string(max_voronoi_sites) + ", not " + std::to_string(k));
     return k;
   }
   if (requested != 0 && requested != e.materials)
@@ -144,6 +150,10 @@ Problem generate_case(const std::string& name, const CaseOptions& options) {
   const CaseEntry& e = find_entry(name);
   const CaseSize size{checked_resolution(e, options.resolution),
                       checked_materials(e, options.materials), options.random_seed};
+  check_memory(saturating_product(case_cells(e, size.resolution), case_bytes_per_cell),
+               options.memory, "case " + name,
+               "resolution " + std::to_string(size.resolution) + " (" +
+                   std::to_string(case_cells(e, size.resolution)) + " cells)");
   Problem problem = e.make(size);
   validate(problem, "case " + name);
   return problem;

@@ -6,12 +6,13 @@
 #include "vamir/error.h"
 #include "vamir/io/detail/vtk_dataset.h"
 #include "vamir/io/detail/xml.h"
+#include "vamir/regular_file.h"
 
 namespace vamir::inline io {
 
 std::vector<CollectionStep> read_collection(const std::string& path) {
   using namespace detail;
-  const std::string bytes = file_bytes(path);
+  const std::string bytes = read_regular_file(path);
   const XmlElement root = parse_xml(bytes, path);
   const auto fail = [&](const std::string& what) {
     throw InputError(path + ": " + what + " (ParaView collection, .pvd)");

@@ -6,9 +6,11 @@
 
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
+#include "vamir/utf8.h"
 #include "vamir/validate.h"
 #include "vamir/io/detail/vtk_legacy.h"
 #include "vamir/io/detail/vtk_xml.h"
+#include "vamir/regular_file.h"
 
 namespace vamir::inline io {
 using namespace vamir::io::detail;  // the parsers of io/detail
@@ -102,6 +104,31 @@ void add_fields(VtkCellArray& array, std::vector<CellField>& fields, CellIndex c
   }
 }
 
+// Material names must be non-empty UTF-8 and field names UTF-8 (utf8.h), named here by the array
+// they come from; validate() checks the materials again for problems built in memory.
+void check_names(const VtkCellData& data, const MaterialArrays& materials,
+                 const std::string& source) {
+  for (std::size_t i = 0; i < data.arrays.size(); ++i) {
+    const VtkCellArray& a = data.arrays[i];
+    const std::string array = "array " + std::to_string(i);
+    const bool material = std::find(materials.indices.begin(), materials.indices.end(), i) !=
+                          materials.indices.end();
+    if (material && materials.rule == MaterialRule::fractions_array) {
+      for (std::size_t k = 0; k < a.component_names.size(); ++k)
+        if (!a.component_names[k].empty())
+          check_material_name(a.component_names[k], source,
+                              "material name of component " + std::to_string(k) + " of " + array);
+    } else if (material) {
+      check_material_name(a.name, source, "material name of " + array);
+    } else if (!is_valid_utf8(a.name)) {
+      throw InputError(source + ": the name of " + array + " (a field) is not valid UTF-8");
+    }
+    for (const std::string& c : a.component_names)
+      if (!is_valid_utf8(c))
+        throw InputError(source + ": a component name of " + array + " is not valid UTF-8");
+  }
+}
+
 Problem problem_from(VtkCellData data, const std::string& source) {
   Problem p;
   p.grid = std::move(data.grid);
@@ -113,6 +140,7 @@ Problem problem_from(VtkCellData data, const std::string& source) {
                      ": no cell array holds material fractions (vamir reads a "
                      "multi-component array 'fractions', arrays 'vf_<material>', or else "
                      "every floating-point one-component cell array)");
+  check_names(data, materials, source);
   const VtkCellArray& first = data.arrays[chosen[0]];
   if (materials.rule == MaterialRule::fractions_array) {
     const int n = first.components;
@@ -225,10 +253,12 @@ VtkCellDataOut arrays_out(const Problem& problem, WriteOptions::Layout layout) {
 
 }  // namespace
 
-Problem read_fractions(const std::string& path) {
-  const std::string bytes = file_bytes(path);
-  if (is_vtk_legacy(bytes)) return problem_from(read_vtk_legacy(bytes, path), path);
-  if (is_vtk_xml(bytes)) return problem_from(read_vtk_xml(bytes, path), path);
+Problem read_fractions(const std::string& path, const MemoryLimit& memory) {
+  const std::string bytes = read_regular_file(path);
+  MemoryBudget budget(memory);
+  budget.charge(std::int64_t(bytes.size()), path, "the file's " + std::to_string(bytes.size()) + " bytes");
+  if (is_vtk_legacy(bytes)) return problem_from(read_vtk_legacy(bytes, path, budget), path);
+  if (is_vtk_xml(bytes)) return problem_from(read_vtk_xml(bytes, path, budget), path);
   throw InputError(path +
                    ": neither a legacy VTK file ('# vtk DataFile Version') nor a VTK XML "
                    "file (<VTKFile>)" +

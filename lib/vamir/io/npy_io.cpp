@@ -14,6 +14,7 @@
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
 #include "vamir/limits.h"
+#include "vamir/regular_file.h"
 #include "vamir/validate.h"
 #include "vamir/io/detail/vtk_dataset.h"
 
@@ -257,18 +258,22 @@ std::vector<std::int64_t> strides(const std::vector<std::int64_t>& shape, bool f
   return s;
 }
 
+// The range of limits.h (min_spacing, max_coordinate) on the options themselves; the grid they
+// make is checked again as a whole by make_uniform_grid.
 void check_geometry(const NpyReadOptions& o) {
   for (int axis = 0; axis < 3; ++axis) {
-    if (!std::isfinite(o.origin[axis]))
-      throw UsageError(std::string("the origin along ") + "xyz"[axis] + " must be finite");
-    if (!std::isfinite(o.spacing[axis]) || !(o.spacing[axis] > 0))
-      throw UsageError(std::string("the spacing along ") + "xyz"[axis] +
-                       " must be finite and positive");
+    if (!std::isfinite(o.origin[axis]) || !(std::abs(o.origin[axis]) <= max_coordinate))
+      throw UsageError(std::string("the origin along ") + "xyz"[axis] + " is " +
+                       std::to_string(o.origin[axis]) + "; it must be finite and within +-1e150");
+    if (!std::isfinite(o.spacing[axis]) || !(o.spacing[axis] >= min_spacing) ||
+        !(o.spacing[axis] <= max_coordinate))
+      throw UsageError(std::string("the spacing along ") + "xyz"[axis] + " must be finite, " +
+                       "at least 1e-200 and at most 1e150");
   }
 }
 
 Grid npy_grid(const NpyShape& shape, const NpyReadOptions& o, const std::string& path) {
-  Grid grid = make_uniform_grid(shape.dimension, shape.cells, o.origin, o.spacing);
+  Grid grid = make_uniform_grid(shape.dimension, shape.cells, o.origin, o.spacing, path);
   for (int axis = 0; axis < shape.dimension; ++axis)
     if (!std::isfinite(grid.nodes[axis].back()))
       throw UsageError(path + ": origin + cells x spacing along " + std::string(1, "xyz"[axis]) +
@@ -292,11 +297,8 @@ std::string npy_header_text(const Problem& problem) {
 
 Problem read_npy_fractions(const std::string& path, const NpyReadOptions& options) {
   check_geometry(options);
+  check_regular_file(path);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(
-        path + ": " +
-        (std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file"));
   const std::uint64_t file_size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot read the file size (" + ec.message() + ")");
   std::ifstream in(path, std::ios::binary);
@@ -304,6 +306,13 @@ Problem read_npy_fractions(const std::string& path, const NpyReadOptions& option
 
   const NpyHeader header = read_header(in, file_size, path);
   const NpyShape shape = checked_shape(header, path);
+  const std::int64_t cells_declared =
+      std::int64_t(shape.cells[0]) * shape.cells[1] * (shape.dimension == 3 ? shape.cells[2] : 1);
+  MemoryBudget budget(options.memory);
+  budget.charge_cells(cells_declared, 8, path);
+  budget.charge(saturating_product(cells_declared * shape.materials, size_of(header.type) + 16),
+                path, "the array of " + std::to_string(cells_declared * shape.materials) +
+                          " values");
   Problem p;
   p.grid = npy_grid(shape, options, path);
   const CellIndex cells = p.grid.cell_count();

@@ -19,6 +19,7 @@
 // anything is allocated; a file shorter or longer than header plus data is refused.
 #include <string>
 
+#include "vamir/budget.h"
 #include "vamir/problem.h"
 #include "vamir/vec.h"
 
@@ -26,14 +27,20 @@ namespace vamir::inline io {
 
 struct NpyReadOptions {
   Vec3 origin{0, 0, 0};   ///< world position of the grid's lowest corner (2D: z ignored)
-  Vec3 spacing{1, 1, 1};  ///< cell size per axis, world units, finite and > 0 (2D: z ignored)
+  /// Cell size per axis, world units, in [min_spacing, max_coordinate] of limits.h (1e-200 to
+  /// 1e150; 2D: z ignored). The origin is within +-max_coordinate.
+  Vec3 spacing{1, 1, 1};
+  /// The memory limit; the header's shape is charged (the values as read and as sparse entries)
+  /// before anything is allocated.
+  MemoryLimit memory;
 };
 
 /// Reads a .npy fraction file (whatever its extension) and validates it (vamir::validate).
-/// \throw UsageError when options.origin is not finite or options.spacing is not finite and > 0.
+/// \throw UsageError when options.origin or options.spacing is outside the range above.
 /// \throw InputError, with a one-line message starting with `path`, when the file cannot be read,
 /// is not a .npy file, has a malformed header, a shape of another rank, a value type other than
-/// float32/float64, sizes beyond limits.h, fewer or more data bytes than the shape needs, or
+/// float32/float64, sizes beyond limits.h or the memory limit, a grid outside the range of
+/// check_geometry_range (grid.h), fewer or more data bytes than the shape needs, or
 /// breaks a fraction rule (the message then names the cell).
 Problem read_npy_fractions(const std::string& path, const NpyReadOptions& options = {});
 

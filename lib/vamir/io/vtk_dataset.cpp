@@ -84,7 +84,8 @@ void decode_values(const std::uint8_t* bytes, VtkScalar type, bool big_endian, s
   }
 }
 
-void check_point_counts(const std::array<std::int64_t, 3>& points, const std::string& source) {
+void check_point_counts(const std::array<std::int64_t, 3>& points, const std::string& source,
+                        MemoryBudget& budget) {
   std::int64_t cells = 1;
   for (int axis = 0; axis < 3; ++axis) {
     const std::int64_t minimum = axis == 2 ? 1 : 2;
@@ -98,10 +99,12 @@ void check_point_counts(const std::array<std::int64_t, 3>& points, const std::st
   if (cells > max_cells)
     throw InputError(source + ": the grid has " + std::to_string(cells) + " cells, more than " +
                      std::to_string(max_cells) + "; refusing to allocate it");
+  budget.charge_cells(cells, reader_bytes_per_cell, source);
 }
 
 void check_array_shape(const std::string& array, std::int64_t components, std::int64_t tuples,
-                       std::int64_t available, const std::string& source) {
+                       std::int64_t available, const std::string& source,
+                       MemoryBudget& budget) {
   if (components < 1 || components > max_materials)
     throw InputError(source + ": array '" + array + "' has " + std::to_string(components) +
                      " components; the rule is 1 to " + std::to_string(max_materials));
@@ -114,6 +117,8 @@ void check_array_shape(const std::string& array, std::int64_t components, std::i
                      std::to_string(tuples * components) +
                      " values but the rest of the file holds at most " + std::to_string(available) +
                      " (truncated?)");
+  budget.charge(saturating_product(tuples * components, reader_bytes_per_value), source,
+                "array '" + array + "' of " + std::to_string(tuples * components) + " values");
 }
 
 Grid grid_from_points(std::array<std::vector<double>, 3> points, const std::string& source) {
@@ -159,22 +164,6 @@ std::string format_double(double value) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
-}
-
-std::string file_bytes(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(
-        path + ": " +
-        (std::filesystem::exists(path, ec) ? "is not a regular file" : "no such file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw InputError(path + ": cannot read the file size (" + ec.message() + ")");
-  std::string bytes(size, '\0');
-  if (!in.read(bytes.data(), std::streamsize(size)))
-    throw InputError(path + ": reading the file failed (" + std::strerror(errno) + ")");
-  return bytes;
 }
 
 }  // namespace vamir::io::detail

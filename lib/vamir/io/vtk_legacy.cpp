@@ -64,7 +64,8 @@ std::optional<LegacyType> legacy_type(std::string_view name) {
 
 class LegacyReader {
  public:
-  LegacyReader(std::string_view in, const std::string& source) : in_(in), source_(source) {}
+  LegacyReader(std::string_view in, const std::string& source, MemoryBudget& budget)
+      : in_(in), source_(source), budget_(budget) {}
 
   VtkCellData read() {
     header();
@@ -238,7 +239,7 @@ class LegacyReader {
   void array(std::string name, const LegacyType& t, std::int64_t components, std::int64_t tuples,
              std::vector<VtkCellArray>* arrays, bool floating = true, double scale = 1) {
     if (!t.string || binary_) start_data();
-    check_array_shape(name, components, tuples, available(t), source_);
+    check_array_shape(name, components, tuples, available(t), source_, budget_);
     if (!arrays || t.string) {
       values(t, components * tuples, nullptr, name);
       metadata(nullptr);
@@ -408,7 +409,7 @@ class LegacyReader {
       if (key == "dimensions") {
         std::array<std::int64_t, 3> p;
         for (auto& v : p) v = integer("DIMENSIONS");
-        check_point_counts(p, source_);
+        check_point_counts(p, source_, budget_);
         points = p;
         max_points_ = p[0] * p[1] * p[2];
       } else if (key == "field") {
@@ -537,6 +538,7 @@ class LegacyReader {
 
   std::string_view in_;
   const std::string& source_;
+  MemoryBudget& budget_;
   std::size_t pos_ = 0;
   bool binary_ = false;
   std::int64_t max_points_ = 0;
@@ -549,8 +551,9 @@ bool is_vtk_legacy(std::string_view bytes) {
   return bytes.substr(0, legacy_magic.size()) == legacy_magic;
 }
 
-VtkCellData read_vtk_legacy(std::string_view bytes, const std::string& source) {
-  return LegacyReader(bytes, source).read();
+VtkCellData read_vtk_legacy(std::string_view bytes, const std::string& source,
+                            MemoryBudget& budget) {
+  return LegacyReader(bytes, source, budget).read();
 }
 
 }  // namespace vamir::io::detail

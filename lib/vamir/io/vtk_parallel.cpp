@@ -11,6 +11,7 @@
 #include "vamir/io/detail/vtk_xml.h"
 #include "vamir/io/detail/xml_arrays.h"
 #include "vamir/limits.h"
+#include "vamir/regular_file.h"
 
 namespace vamir::inline io::detail {
 namespace {
@@ -43,7 +44,7 @@ std::vector<PieceFile> piece_files(const XmlElement& dataset, const std::string&
     PieceFile f;
     f.path = (folder / *source).lexically_normal().string();
     try {
-      f.bytes = file_bytes(f.path);
+      f.bytes = read_regular_file(f.path);
     } catch (const InputError& e) {
       throw InputError(index + ": piece " + e.what());
     }
@@ -88,10 +89,11 @@ std::vector<Box> cell_boxes(const Grid& grid) {
 }
 
 // The cell counts of the index's WholeExtent ("x0 x1 y0 y1 z0 z1", point indices).
-CellCoord whole_extent_cells(const XmlElement& dataset, const std::string& index) {
+CellCoord whole_extent_cells(const XmlElement& dataset, const std::string& index,
+                             MemoryBudget& budget) {
   const std::string* text = dataset.attribute("WholeExtent");
   if (!text) fail(index, "the <" + dataset.name + "> has no WholeExtent");
-  XmlArrays x(std::string_view(), index);
+  XmlArrays x(std::string_view(), index, budget);
   const auto e = x.numbers<std::int64_t>(dataset, "WholeExtent", 6);
   CellCoord cells{};
   for (int a = 0; a < 3; ++a) {
@@ -103,13 +105,13 @@ CellCoord whole_extent_cells(const XmlElement& dataset, const std::string& index
 }
 
 VtkCellData read_structured(const XmlElement& dataset, const std::string& serial_type,
-                            const std::string& index) {
+                            const std::string& index, MemoryBudget& budget) {
   const std::vector<PieceFile> files = piece_files(dataset, index);
   std::vector<VtkCellData> pieces;
   std::int64_t total = 0;
   for (const PieceFile& f : files) {
     pieces.push_back(
-        in_piece(index, [&] { return read_vtk_xml_of_type(f.bytes, f.path, serial_type); }));
+        in_piece(index, [&] { return read_vtk_xml_of_type(f.bytes, f.path, serial_type, budget); }));
     total += pieces.back().grid.cell_count();
     if (total > max_cells)
       fail(index, "the pieces hold more than " + std::to_string(max_cells) + " cells");
@@ -128,7 +130,7 @@ VtkCellData read_structured(const XmlElement& dataset, const std::string& serial
   BoxLattice lattice = box_lattice(boxes, structured_node_tolerance, names);
   VtkCellData data;
   data.grid = make_grid(pieces.front().grid.dimension, std::move(lattice.nodes), index);
-  const CellCoord declared = whole_extent_cells(dataset, index);
+  const CellCoord declared = whole_extent_cells(dataset, index, budget);
   if (data.grid.cells() != declared)
     fail(index, "the pieces tile " + std::to_string(data.grid.cells()[0]) + " x " +
                     std::to_string(data.grid.cells()[1]) + " x " +
@@ -153,7 +155,8 @@ VtkCellData read_structured(const XmlElement& dataset, const std::string& serial
   return data;
 }
 
-VtkCellData read_unstructured(const XmlElement& dataset, const std::string& index) {
+VtkCellData read_unstructured(const XmlElement& dataset, const std::string& index,
+                              MemoryBudget& budget) {
   const std::vector<PieceFile> files = piece_files(dataset, index);
   std::vector<VtkCells> cells;
   std::vector<std::string> names;
@@ -161,7 +164,7 @@ VtkCellData read_unstructured(const XmlElement& dataset, const std::string& inde
   for (const PieceFile& f : files) {
     in_piece(index, [&] {
       const XmlElement root = parse_xml(f.bytes, f.path);
-      XmlArrays x(f.bytes, f.path);
+      XmlArrays x(f.bytes, f.path, budget);
       if (root.name != "VTKFile") x.fail("the root element is <" + root.name + ">, not <VTKFile>");
       if (const std::string type = x.attribute(root, "type"); type != "UnstructuredGrid")
         x.fail("the file holds " + type + " where its index names a piece of UnstructuredGrid");
@@ -196,7 +199,8 @@ bool is_parallel_type(std::string_view type) {
   return type == "PImageData" || type == "PRectilinearGrid" || type == "PUnstructuredGrid";
 }
 
-VtkCellData read_vtk_parallel(const XmlElement& root, const std::string& index) {
+VtkCellData read_vtk_parallel(const XmlElement& root, const std::string& index,
+                              MemoryBudget& budget) {
   const std::string type = *root.attribute("type");
   const auto datasets = root.children_named(type);
   if (datasets.size() != 1) fail(index, "expected one <" + type + "> element");
@@ -205,8 +209,8 @@ VtkCellData read_vtk_parallel(const XmlElement& root, const std::string& index) 
     fail(index, "GhostLevel " + *ghosts +
                     ": the pieces overlap by ghost cells; vamir reads pieces "
                     "that tile the grid (GhostLevel 0)");
-  if (type == "PUnstructuredGrid") return read_unstructured(dataset, index);
-  return read_structured(dataset, type.substr(1), index);
+  if (type == "PUnstructuredGrid") return read_unstructured(dataset, index, budget);
+  return read_structured(dataset, type.substr(1), index, budget);
 }
 
 }  // namespace vamir::inline io::detail

@@ -31,7 +31,7 @@ class XmlReader : public XmlArrays {
     if (!required.empty() && type != required)
       fail("the file holds " + type + " where its index names a piece of " +
            std::string(required));
-    if (is_parallel_type(type)) return read_vtk_parallel(root, source_);
+    if (is_parallel_type(type)) return read_vtk_parallel(root, source_, budget_);
     if (type == "Collection")
       fail("the file is a ParaView collection of time steps (.pvd); vamir reconstruct reads it "
            "as a series (-o OUT_{time}.vtp)");
@@ -47,7 +47,7 @@ class XmlReader : public XmlArrays {
     const auto extent = extent_of(dataset, "WholeExtent");
     std::array<std::int64_t, 3> points;
     for (int a = 0; a < 3; ++a) points[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-    check_point_counts(points, source_);
+    check_point_counts(points, source_, budget_);
     const auto pieces = dataset.children_named("Piece");
     if (pieces.size() != 1)
       fail("the " + type + " has " + std::to_string(pieces.size()) +
@@ -294,13 +294,14 @@ bool is_vtk_xml(std::string_view bytes) {
   return bytes.substr(0, 5) == "<?xml" || bytes.substr(0, 8) == "<VTKFile";
 }
 
-VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source) {
-  return XmlReader(bytes, source).read();
+VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source,
+                         MemoryBudget& budget) {
+  return XmlReader(bytes, source, budget).read();
 }
 
 VtkCellData read_vtk_xml_of_type(std::string_view bytes, const std::string& source,
-                                 std::string_view type) {
-  return XmlReader(bytes, source).read(type);
+                                 std::string_view type, MemoryBudget& budget) {
+  return XmlReader(bytes, source, budget).read(type);
 }
 
 void write_vtk_xml(const VtkCellDataOut& data, XmlDataset dataset, XmlEncoding encoding,

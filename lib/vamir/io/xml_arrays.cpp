@@ -148,7 +148,7 @@ std::optional<VtkCellArray> XmlArrays::data_array(const XmlElement& e, std::int6
         std::int64_t(stream->remaining_bound()) * (settings_.zlib ? max_zlib_ratio : 1);
     available = bytes / size_of(*type);
   }
-  check_array_shape(a.name, components, tuples, available, source_);
+  check_array_shape(a.name, components, tuples, available, source_, budget_);
   a.components = int(components);
   for (int k = 0; k < a.components; ++k)
     if (const std::string* c = e.attribute("ComponentName" + std::to_string(k))) {

@@ -98,10 +98,6 @@ void Scanner::require_fits(std::int64_t count, std::int64_t bytes_each, std::int
          std::to_string(remaining()) + " bytes left in the file");
 }
 
-void Scanner::require_line_end() const {
-  if (at_end() && !bytes_.empty() && bytes_.back() != '\n') fail_truncated();
-}
-
 void Scanner::fail_truncated() const {
   fail("the file ends in the middle of a line (is it truncated?)");
 }

@@ -11,7 +11,8 @@ namespace vamir::inline meshio::detail {
 namespace {
 
 // The words of the next line holding data, with `#` comments cut off; empty at the end of the
-// file. `comment` receives the text of each whole-line comment passed on the way.
+// file. The last line needs no line break: OBJ and OFF do not require one, and editors and
+// exporters often leave it out (the counts of OFF and of vamir's `# vamir counts` catch cuts). `comment` receives the text of each whole-line comment passed on the way.
 template <class OnComment>
 std::vector<std::string_view> data_line(Scanner& s, OnComment&& comment) {
   while (!s.at_end()) {
@@ -23,7 +24,6 @@ std::vector<std::string_view> data_line(Scanner& s, OnComment&& comment) {
     }
     auto words = split_words(text);
     if (words.empty()) continue;
-    s.require_line_end();
     return words;
   }
   return {};

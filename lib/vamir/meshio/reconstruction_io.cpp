@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <span>
 #include <tuple>
@@ -16,6 +17,8 @@
 #include "vamir/limits.h"
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
+#include "vamir/regular_file.h"
+#include "vamir/utf8.h"
 
 namespace vamir::inline meshio {
 namespace {
@@ -24,18 +27,6 @@ using detail::PolyData;
 
 constexpr std::string_view front_name = "front_material";
 constexpr std::string_view back_name = "back_material";
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw InputError(path + ": cannot read the file");
-  std::string bytes(std::size_t(size), '\0');
-  in.seekg(0);
-  in.read(bytes.data(), size);
-  if (!in) throw InputError(path + ": reading the file failed");
-  return bytes;
-}
 
 PolyData parse(MeshFormat format, const std::string& bytes, const std::string& path) {
   switch (format) {
@@ -171,6 +162,8 @@ class ReconstructionBuilder {
     }
     r.points = std::move(data_.points);
     if (data_.material_names) r.materials = std::move(*data_.material_names);
+    for (std::size_t m = 0; m < r.materials.size(); ++m)
+      check_material_name(r.materials[m], source_, "material name " + std::to_string(m));
     for (detail::Array& a : data_.point_arrays)
       if (a.components == 1) file.point_arrays.push_back({std::move(a.name), std::move(a.values)});
     for (detail::Array& a : data_.cell_arrays)
@@ -376,6 +369,8 @@ bool is_reconstruction_file(const std::string& path) {
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext != "vtk") return ext == "vtp" || ext == "ply" || ext == "obj";
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;  // the reader will say why
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (int i = 0; i < 6 && std::getline(in, line); ++i)
@@ -469,7 +464,7 @@ ReconstructionFile read_reconstruction_file(const std::string& path) {
   if (format == MeshFormat::off || format == MeshFormat::stl)
     throw UsageError(
         path + ": OFF and STL files hold no materials; read them as regions (score --region)");
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_regular_file(path);
   PolyData data = parse(format, bytes, path);
   return ReconstructionBuilder(data, path).build();
 }
@@ -485,7 +480,7 @@ Reconstruction read_region(const std::string& path, MaterialId material, int dim
   if (material < 0 || material >= max_materials)
     throw UsageError("a region's material must be in [0, " + std::to_string(max_materials) +
                      "), not " + std::to_string(material));
-  const std::string bytes = read_file(path);
+  const std::string bytes = read_regular_file(path);
   const PolyData data = parse(format, bytes, path);
   return RegionBuilder(data, material, dimension, path).build();
 }

@@ -20,8 +20,10 @@
 // (`f` triangles in 3D or `l` segments in 2D; each run of faces with the same materials is
 // preceded by `g front_<id>_back_<id>`; names and dimension as `# vamir ...` comments, as PLY;
 // a first line `# vamir counts <points> <faces>` lets a cut file be detected). OBJ holds no data
-// arrays. In every text format a number that runs into the end of the file is refused, since a
-// cut may have shortened it.
+// arrays. In VTK and PLY text a number that runs into the end of the file is refused, since a
+// cut may have shortened it; OBJ and OFF need no final line break (their counts catch cuts).
+// Every reader refuses paths that are not regular files (directories, FIFOs, devices) before
+// opening them (regular_file.h).
 #include <array>
 #include <cstdint>
 #include <string>

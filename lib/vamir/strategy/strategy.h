@@ -93,6 +93,11 @@ struct EvolutionParameters {
   std::uint64_t random_seed = 1;    ///< seed of the strategy's random choices
 };
 
+/// Checks the parameters that are set, before any strategy reads them: alpha, beta and tolerance
+/// finite and >= 0, tau finite and >= min_tau (limits.h), max_sweeps >= 0.
+/// \throw UsageError naming the parameter and its value.
+void check_parameters(const EvolutionParameters& parameters);
+
 /// An evolution strategy: seed labels in, explicit interface mesh out.
 class Strategy {
  public:

@@ -7,11 +7,10 @@
 #include <sstream>
 
 #include "vamir/error.h"
+#include "vamir/limits.h"
 
 namespace vamir::inline topology {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 int vertex_count(int dimension) { return 1 << dimension; }
 

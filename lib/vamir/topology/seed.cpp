@@ -10,11 +10,10 @@
 #include "vamir/topology/marching.h"
 #include "vamir/topology/noise_floor.h"
 #include "vamir/topology/vertex_labels.h"
+#include "vamir/limits.h"
 
 namespace vamir::inline topology {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 void check_options(const SeedOptions& options) {
   if (options.subdivisions < 1 || options.subdivisions > max_subdivisions) {

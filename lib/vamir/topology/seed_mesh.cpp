@@ -12,11 +12,10 @@
 #include <vector>
 
 #include "vamir/error.h"
+#include "vamir/limits.h"
 
 namespace vamir::inline topology {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 // Lattice keys stay below 2^48 (checked; a grid within limits.h has at most 2^28 * 65^3 nodes),
 // so the top bits are free to carry a face's axis.

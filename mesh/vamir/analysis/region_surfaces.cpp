@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <unordered_map>
@@ -310,19 +311,18 @@ std::vector<std::int64_t> breadth_first_faces(const Boundary& b, const Pairing& 
   return order;
 }
 
-// OpenMesh's writers log every file they write; that is not a library's place.
-class QuietOpenMeshLog {
- public:
-  QuietOpenMeshLog() : enabled_(omlog().is_enabled()) { omlog().disable(); }
-  ~QuietOpenMeshLog() {
-    if (enabled_) omlog().enable();
-  }
-  QuietOpenMeshLog(const QuietOpenMeshLog&) = delete;
-  QuietOpenMeshLog& operator=(const QuietOpenMeshLog&) = delete;
-
- private:
-  bool enabled_;
-};
+// OpenMesh writes to its own streams: omlog for every file it writes, omerr for every face
+// add_face refuses ("PolyMeshT::add_face: complex edge"). vamir reports such failures with its own
+// exception naming the region and the face, and a library's log is not its caller's stderr, so both
+// are disabled once for the process (streams shared by every thread: toggling them per call would
+// race between the threads building surfaces).
+void silence_openmesh() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    omlog().disable();
+    omerr().disable();
+  });
+}
 
 std::string lowercase_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -373,6 +373,7 @@ SurfaceMesh region_surface(const Reconstruction& reconstruction, MaterialId mate
     throw InputError(msg.str());
   }
 
+  silence_openmesh();
   const SurfaceVertices v = surface_vertices(b, p, reconstruction.points);
   SurfaceMesh mesh;
   mesh.reserve(v.position.size(), 3 * b.faces.size() / 2, b.faces.size());
@@ -430,7 +431,7 @@ void write_region_surface(const SurfaceMesh& surface, const std::string& path,
   }
   OpenMesh::IO::Options flags;
   if (options.encoding == SurfaceEncoding::binary) flags += OpenMesh::IO::Options::Binary;
-  const QuietOpenMeshLog quiet;
+  silence_openmesh();
   write_atomically(path, [&](std::ostream& out) {
     if (!OpenMesh::IO::write_mesh(surface, out, ext, flags, single_precision_digits))
       throw InputError(path + ": writing the " + ext + " surface failed");

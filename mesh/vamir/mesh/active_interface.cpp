@@ -6,6 +6,7 @@
 
 #include "vamir/error.h"
 #include "vamir/fractions.h"
+#include "vamir/limits.h"
 #include "vamir/mesh/detail/active_interface_state.h"
 #include "vamir/strategy/annealing.h"
 
@@ -31,7 +32,7 @@ void check_options(const Problem& problem, const Reconstruction& mesh,
   };
   require(std::isfinite(o.alpha) && o.alpha >= 0, "alpha must be a finite number >= 0");
   require(std::isfinite(o.beta) && o.beta >= 0, "beta must be a finite number >= 0");
-  require(o.tau > 0, "tau must be > 0");
+  require(std::isfinite(o.tau) && o.tau >= min_tau, "tau must be a finite number >= 0.001");
   require(std::isfinite(o.tolerance) && o.tolerance >= 0 && std::isfinite(o.tolerance_2d) &&
               o.tolerance_2d >= 0,
           "the tolerances must be >= 0");
@@ -63,8 +64,8 @@ SweepStatistics ActiveInterface::sweep(double alpha, double beta) {
 int ActiveInterface::subdivide() { return state_->subdivide_mesh(); }
 
 void ActiveInterface::set_tau(double tau) {
-  if (!std::isfinite(tau) || !(tau > 0))
-    throw UsageError("Active interface: tau must be a finite number > 0.");
+  if (!std::isfinite(tau) || !(tau >= min_tau))
+    throw UsageError("Active interface: tau must be a finite number >= 0.001.");
   state_->set_tau(tau);
 }
 

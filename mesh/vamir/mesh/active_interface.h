@@ -83,7 +83,8 @@ struct ActiveInterfaceOptions {
   double beta = 0.75;  ///< weight of F_ext: the paper's beta = 1.5 alpha
   /// Subdivision threshold (section 5): the longest segment (2D, in cell widths) or the largest
   /// triangle area (3D, in cell widths squared) before it is split; the cell width is the mean
-  /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision.
+  /// cell size (domain volume / cells)^(1/dim). Very large: no subdivision; at least min_tau
+  /// (limits.h: 1e-3).
   double tau = 0.5;
   /// Stop when the bookkeeping E is at most this (fraction units), 3D. 1e-4 (0.01%) is 50 times
   /// below the 0.5% the paper's 3D cases are held to; spheres 64^3 reaches it after 46 sweeps,
@@ -171,7 +172,7 @@ class ActiveInterface {
   /// The subdivision threshold of the next subdivide() passes (ActiveInterfaceOptions::tau). The
   /// mesh, its incremental volumes and the sweep count, which keys the random streams, are kept:
   /// with no pass in between, a change undone leaves the evolution as it was.
-  /// \throw UsageError unless tau is finite and > 0.
+  /// \throw UsageError unless tau is finite and >= min_tau (limits.h).
   void set_tau(double tau);
   double tau() const;
   /// A coarsening pass (edge collapses, see ActiveInterfaceOptions::coarsening); returns the

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/grid.h"
 
 namespace vamir::inline io::detail {
@@ -53,14 +54,23 @@ bool host_is_big_endian();
 
 /// Checks point counts read from a file before anything is allocated: x and y at least 2 points,
 /// z at least 1 (one point means a 2D grid), at most max_cells_per_axis cells per axis and
-/// max_cells in all (limits.h). \throw InputError naming `source`.
-void check_point_counts(const std::array<std::int64_t, 3>& points, const std::string& source);
+/// max_cells in all (limits.h); then charges the cells to `budget` (reader_bytes_per_cell each,
+/// plus the run's own cost per cell). \throw InputError naming `source`.
+void check_point_counts(const std::array<std::int64_t, 3>& points, const std::string& source,
+                        MemoryBudget& budget);
+
+/// What reading holds per cell (the problem's per-cell offsets) and per value of a cell array
+/// (the decoded double, and the problem's sparse entry it may become: material id and fraction).
+inline constexpr std::int64_t reader_bytes_per_cell = 8;
+inline constexpr std::int64_t reader_bytes_per_value = 8 + 16;
 
 /// Checks an array's declared shape before its values are allocated: 1 to max_materials
 /// components, at most max_dense_values values, and at most `available` values where the
-/// remaining file can hold no more. \throw InputError naming `source` and the array.
+/// remaining file can hold no more; then charges its values to `budget`
+/// (reader_bytes_per_value each). \throw InputError naming `source` and the array.
 void check_array_shape(const std::string& array, std::int64_t components, std::int64_t tuples,
-                       std::int64_t available, const std::string& source);
+                       std::int64_t available, const std::string& source,
+                       MemoryBudget& budget);
 
 /// The grid of point coordinates read from a file; a single z point makes it 2D.
 /// \throw InputError (via make_grid) when coordinates are not finite and increasing.
@@ -80,8 +90,5 @@ std::optional<double> to_double(std::string_view text);
 /// Shortest text that reads back as the same double.
 std::string format_double(double value);
 
-/// The whole content of the regular file `path`.
-/// \throw InputError naming `path` when it is missing, not a regular file or unreadable.
-std::string file_bytes(const std::string& path);
 
 }  // namespace vamir::io::detail

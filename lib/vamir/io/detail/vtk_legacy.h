@@ -19,7 +19,8 @@ bool is_vtk_legacy(std::string_view bytes);
 /// COORDINATES, COLOR_SCALARS, GLOBAL_IDS, PEDIGREE_IDS and FIELD arrays, with METADATA
 /// COMPONENT_NAMES). Point data, dataset field data and string arrays are read past.
 /// \throw InputError naming `source` and what is malformed, missing or truncated.
-VtkCellData read_vtk_legacy(std::string_view bytes, const std::string& source);
+VtkCellData read_vtk_legacy(std::string_view bytes, const std::string& source,
+                            MemoryBudget& budget);
 
 enum class LegacyEncoding { ascii, binary };
 

@@ -26,6 +26,8 @@ bool is_parallel_type(std::string_view type);
 /// pieces read from their files.
 /// \throw InputError naming `index` (and the piece file) when the index is malformed, a piece
 /// cannot be read or breaks a reader's rule, or the pieces do not tile one lattice.
-VtkCellData read_vtk_parallel(const XmlElement& root, const std::string& index);
+/// Every piece is charged to `budget`.
+VtkCellData read_vtk_parallel(const XmlElement& root, const std::string& index,
+                              MemoryBudget& budget);
 
 }  // namespace vamir::inline io::detail

@@ -18,13 +18,14 @@ bool is_vtk_xml(std::string_view bytes);
 /// uncompressed or vtkZLibDataCompressor. String arrays, point data and dataset field data are
 /// ignored.
 /// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.
-VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source);
+VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source,
+                         MemoryBudget& budget);
 
 /// As read_vtk_xml for a file that must hold a serial dataset of `type` (ImageData or
 /// RectilinearGrid): a piece of a parallel index.
 /// \throw InputError as read_vtk_xml, and when the file holds another type.
 VtkCellData read_vtk_xml_of_type(std::string_view bytes, const std::string& source,
-                                 std::string_view type);
+                                 std::string_view type, MemoryBudget& budget);
 
 enum class XmlDataset { image_data, rectilinear_grid };
 enum class XmlEncoding { ascii, base64, raw_appended };

@@ -29,7 +29,8 @@ struct FileSettings {
 /// Reads the arrays of one parsed file; `in` and `source` must outlive it.
 class XmlArrays {
  public:
-  XmlArrays(std::string_view in, const std::string& source) : in_(in), source_(source) {}
+  XmlArrays(std::string_view in, const std::string& source, MemoryBudget& budget)
+      : in_(in), source_(source), budget_(budget) {}
 
   /// Reads byte_order, header_type, compressor and the AppendedData block of the root element.
   /// \throw InputError on values VTK does not define or vamir does not read.
@@ -39,6 +40,8 @@ class XmlArrays {
   [[noreturn]] void fail(const std::string& what) const;
   /// The file's name, for messages.
   const std::string& source() const { return source_; }
+  /// The run's memory budget, charged as arrays are declared.
+  MemoryBudget& budget() const { return budget_; }
 
   /// The attribute's value. \throw InputError when it is absent.
   std::string attribute(const XmlElement& e, std::string_view key) const;
@@ -75,6 +78,7 @@ class XmlArrays {
  protected:
   std::string_view in_;
   const std::string& source_;
+  MemoryBudget& budget_;
 
  private:
   void ascii_values(std::string_view text, VtkCellArray& a) const;

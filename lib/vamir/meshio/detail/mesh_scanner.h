@@ -66,9 +66,6 @@ class Scanner {
   void require_fits(std::int64_t count, std::int64_t bytes_each, std::int64_t limit,
                     std::string_view what) const;
 
-  /// After reading a line of data: refuses a last line without its line break, which a cut may
-  /// have shortened.
-  void require_line_end() const;
   [[noreturn]] void fail_truncated() const;
 
   /// \throw InputError "<source>: line <n>: <message>" (or "at byte <n>" in binary parts).
