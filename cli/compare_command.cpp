@@ -11,19 +11,19 @@
 #include <sstream>
 
 #include "commands.h"
+#include "compare_table.h"
 #include "evolution_options.h"
 #include "input.h"
 #include "interrupt.h"
-#include "compare_table.h"
 #include "report.h"
+#include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/memory_estimate.h"
 #include "vamir/api/registry.h"
-#include "vamir/strategy/compare.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
 #include "vamir/picture/chart.h"
 #include "vamir/picture/picture.h"
-#include "vamir/analysis/region_surfaces.h"
+#include "vamir/strategy/compare.h"
 
 namespace vamir::cli {
 namespace {

@@ -12,7 +12,8 @@ void add_seed_option(CLI::App* command, std::uint64_t& seed, const std::string& 
           "--seed",
           [&seed](const std::string& text) {
             std::uint64_t value = 0;
-            const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
             if (text.empty() || error != std::errc() || end != text.data() + text.size())
               throw UsageError("--seed " + text +
                                ": expected an integer from 0 to 18446744073709551615");

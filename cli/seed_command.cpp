@@ -8,15 +8,15 @@
 #include "input.h"
 #include "limit_options.h"
 #include "report.h"
+#include "vamir/analysis/region_surfaces.h"
 #include "vamir/analysis/split_regions.h"
 #include "vamir/api/memory_estimate.h"
-#include "vamir/stopwatch.h"
 #include "vamir/error.h"
 #include "vamir/io/fraction_io.h"
-#include "vamir/analysis/region_surfaces.h"
-#include "vamir/topology/seed_mesh.h"
 #include "vamir/meshio/reconstruction_io.h"
+#include "vamir/stopwatch.h"
 #include "vamir/topology/seed.h"
+#include "vamir/topology/seed_mesh.h"
 
 namespace vamir::cli {
 namespace {

@@ -32,8 +32,8 @@ std::string message_of(const std::function<void()>& f) {
 }
 
 std::filesystem::path temporary(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("vamir_input_limits_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vamir_input_limits_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }
@@ -43,10 +43,10 @@ std::filesystem::path temporary(const std::string& name) {
 TEST(Utf8, AcceptsWellFormedText) {
   EXPECT_TRUE(is_valid_utf8(""));
   EXPECT_TRUE(is_valid_utf8("water"));
-  EXPECT_TRUE(is_valid_utf8("\xc3\xa9tain"));              // é
-  EXPECT_TRUE(is_valid_utf8("\xe2\x82\xac"));              // €
-  EXPECT_TRUE(is_valid_utf8("\xf0\x9f\x92\xa7"));          // U+1F4A7
-  EXPECT_TRUE(is_valid_utf8("\xf4\x8f\xbf\xbf"));          // U+10FFFF, the last code point
+  EXPECT_TRUE(is_valid_utf8("\xc3\xa9tain"));               // é
+  EXPECT_TRUE(is_valid_utf8("\xe2\x82\xac"));               // €
+  EXPECT_TRUE(is_valid_utf8("\xf0\x9f\x92\xa7"));           // U+1F4A7
+  EXPECT_TRUE(is_valid_utf8("\xf4\x8f\xbf\xbf"));           // U+10FFFF, the last code point
   EXPECT_TRUE(is_valid_utf8(std::string_view("a\0b", 3)));  // NUL is a code point
 }
 

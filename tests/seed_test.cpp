@@ -1,6 +1,5 @@
 // The topology pipeline and the Seed (paper sections 3 and 4).
 #include "vamir/topology/seed.h"
-#include "vamir/limits.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -10,8 +9,9 @@
 
 #include "topology_shapes.h"
 #include "vamir/cases/cases.h"
-#include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
+#include "vamir/limits.h"
+#include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/marching.h"
 #include "vamir/topology/noise_floor.h"
 

@@ -29,17 +29,25 @@ std::int64_t available_bytes() {
 int suffix_power(std::string_view suffix) {
   std::string s;
   for (char c : suffix) s += char(std::tolower(static_cast<unsigned char>(c)));
-  if (s.ends_with("ib")) s.resize(s.size() - 2);
-  else if (s.size() > 1 && s.ends_with("b")) s.resize(s.size() - 1);
-  else if (s == "b") s.clear();
+  if (s.ends_with("ib"))
+    s.resize(s.size() - 2);
+  else if (s.size() > 1 && s.ends_with("b"))
+    s.resize(s.size() - 1);
+  else if (s == "b")
+    s.clear();
   if (s.empty()) return 0;
   if (s.size() != 1) return -1;
   switch (s[0]) {
-    case 'k': return 1;
-    case 'm': return 2;
-    case 'g': return 3;
-    case 't': return 4;
-    default: return -1;
+    case 'k':
+      return 1;
+    case 'm':
+      return 2;
+    case 'g':
+      return 3;
+    case 't':
+      return 4;
+    default:
+      return -1;
   }
 }
 
@@ -58,8 +66,8 @@ std::int64_t limit_bytes(const MemoryLimit& limit) {
 std::int64_t parse_memory_size(std::string_view text, std::string_view option) {
   double value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  const int power = ec == std::errc() ? suffix_power(text.substr(std::size_t(end - text.data())))
-                                      : -1;
+  const int power =
+      ec == std::errc() ? suffix_power(text.substr(std::size_t(end - text.data()))) : -1;
   const double bytes = power >= 0 ? value * std::pow(1024.0, power) : 0;
   if (power < 0 || !(bytes >= 1) || !(bytes < double(max_size)))
     throw UsageError(std::string(option) + " " + std::string(text) +
@@ -88,7 +96,8 @@ std::int64_t saturating_product(std::int64_t a, std::int64_t b) {
 }
 
 MemoryBudget::MemoryBudget(const MemoryLimit& limit)
-    : limit_(limit_bytes(limit)), per_cell_after_(std::max<std::int64_t>(limit.bytes_per_cell_after, 0)) {}
+    : limit_(limit_bytes(limit)),
+      per_cell_after_(std::max<std::int64_t>(limit.bytes_per_cell_after, 0)) {}
 
 void MemoryBudget::charge(std::int64_t bytes, const std::string& source, const std::string& what) {
   const std::int64_t max = std::numeric_limits<std::int64_t>::max();

@@ -15,12 +15,17 @@ namespace {
 
 std::string kind(std::filesystem::file_type type) {
   switch (type) {
-    case std::filesystem::file_type::directory: return " (a directory)";
-    case std::filesystem::file_type::fifo: return " (a FIFO)";
+    case std::filesystem::file_type::directory:
+      return " (a directory)";
+    case std::filesystem::file_type::fifo:
+      return " (a FIFO)";
     case std::filesystem::file_type::block:
-    case std::filesystem::file_type::character: return " (a device)";
-    case std::filesystem::file_type::socket: return " (a socket)";
-    default: return "";
+    case std::filesystem::file_type::character:
+      return " (a device)";
+    case std::filesystem::file_type::socket:
+      return " (a socket)";
+    default:
+      return "";
   }
 }
 

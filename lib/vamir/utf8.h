@@ -13,7 +13,6 @@ bool is_valid_utf8(std::string_view text);
 /// Checks a material name read from `source`; `what` says where it was ("material name of array
 /// 3", "the name of phase 'water'").
 /// \throw InputError "`source`: `what` is not valid UTF-8" or "... is empty".
-void check_material_name(std::string_view name, const std::string& source,
-                         const std::string& what);
+void check_material_name(std::string_view name, const std::string& source, const std::string& what);
 
 }  // namespace vamir

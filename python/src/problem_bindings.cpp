@@ -119,8 +119,8 @@ wrong, with the message the CLI prints.)doc");
   m.def(
       "generate",
       [](const std::string& name, int res, int materials, std::uint64_t seed) {
-        return std::make_shared<Problem>(
-            generate_case(name, {.resolution = res, .materials = materials, .random_seed = seed}));
+        return std::make_shared<Problem>(generate_case(
+            name, {.resolution = res, .materials = materials, .random_seed = seed, .memory = {}}));
       },
       py::arg("case"), py::kw_only(), py::arg("res") = CaseOptions{}.resolution,
       py::arg("materials") = CaseOptions{}.materials, py::arg("seed") = CaseOptions{}.random_seed,

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "vamir/error.h"
-#include "vamir/limits.h"
 #include "vamir/levelset/level_set_evolution.h"
 #include "vamir/levelset/levelset_options.h"
+#include "vamir/limits.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/explicit_strategy.h"
 #include "vamir/topology/seed_mesh.h"

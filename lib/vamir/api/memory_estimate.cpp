@@ -53,4 +53,4 @@ void check_reconstruct_memory(const Problem& problem, const ReconstructOptions& 
                    " mixed cells at D = " + std::to_string(options.seed.subdivisions));
 }
 
-}  // namespace vamir::api
+}  // namespace vamir::inline api

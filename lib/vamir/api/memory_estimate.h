@@ -30,4 +30,4 @@ std::int64_t reconstruct_memory_estimate(const Problem& problem, const Reconstru
 /// estimated peak memory to X, above the limit of Y (--max-memory)".
 void check_reconstruct_memory(const Problem& problem, const ReconstructOptions& options);
 
-}  // namespace vamir::api
+}  // namespace vamir::inline api

@@ -3,11 +3,11 @@
 #include <chrono>
 #include <string>
 
-#include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
+#include "vamir/limits.h"
+#include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/seed_mesh.h"
 #include "vamir/topology/subcell_placement.h"
-#include "vamir/limits.h"
 
 namespace vamir::inline baselines {
 namespace {

@@ -6,11 +6,11 @@
 
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
-#include "vamir/utf8.h"
-#include "vamir/validate.h"
 #include "vamir/io/detail/vtk_legacy.h"
 #include "vamir/io/detail/vtk_xml.h"
 #include "vamir/regular_file.h"
+#include "vamir/utf8.h"
+#include "vamir/validate.h"
 
 namespace vamir::inline io {
 using namespace vamir::io::detail;  // the parsers of io/detail
@@ -111,8 +111,8 @@ void check_names(const VtkCellData& data, const MaterialArrays& materials,
   for (std::size_t i = 0; i < data.arrays.size(); ++i) {
     const VtkCellArray& a = data.arrays[i];
     const std::string array = "array " + std::to_string(i);
-    const bool material = std::find(materials.indices.begin(), materials.indices.end(), i) !=
-                          materials.indices.end();
+    const bool material =
+        std::find(materials.indices.begin(), materials.indices.end(), i) != materials.indices.end();
     if (material && materials.rule == MaterialRule::fractions_array) {
       for (std::size_t k = 0; k < a.component_names.size(); ++k)
         if (!a.component_names[k].empty())
@@ -256,7 +256,8 @@ VtkCellDataOut arrays_out(const Problem& problem, WriteOptions::Layout layout) {
 Problem read_fractions(const std::string& path, const MemoryLimit& memory) {
   const std::string bytes = read_regular_file(path);
   MemoryBudget budget(memory);
-  budget.charge(std::int64_t(bytes.size()), path, "the file's " + std::to_string(bytes.size()) + " bytes");
+  budget.charge(std::int64_t(bytes.size()), path,
+                "the file's " + std::to_string(bytes.size()) + " bytes");
   if (is_vtk_legacy(bytes)) return problem_from(read_vtk_legacy(bytes, path, budget), path);
   if (is_vtk_xml(bytes)) return problem_from(read_vtk_xml(bytes, path, budget), path);
   throw InputError(path +

@@ -73,14 +73,15 @@ struct WriteOptions {
 
 /// Reads a fraction file. The format is recognized from the content (a legacy header
 /// `# vtk DataFile Version` or an XML `<VTKFile type="...">` of ImageData, RectilinearGrid or
-/// UnstructuredGrid, or a parallel index of one of them), whatever the extension. The problem is validated (vamir::validate).
-/// \throw InputError, with a one-line message starting with `path`, when the file cannot be read,
-/// is malformed or truncated, declares sizes beyond limits.h or beyond the file's length, breaks a
-/// fraction rule (the message then names the cell), or is an unstructured grid off a lattice
-/// (the message names the first cell that breaks it); when a material name is empty or not valid
-/// UTF-8, or a field name not valid UTF-8 (naming the array); when the file's declared sizes bring
-/// the estimated peak memory (budget.h: the file, every declared value as a double and as a sparse
-/// entry, the cells' offsets, and memory.bytes_per_cell_after per cell) above the limit.
+/// UnstructuredGrid, or a parallel index of one of them), whatever the extension. The problem is
+/// validated (vamir::validate). \throw InputError, with a one-line message starting with `path`,
+/// when the file cannot be read, is malformed or truncated, declares sizes beyond limits.h or
+/// beyond the file's length, breaks a fraction rule (the message then names the cell), or is an
+/// unstructured grid off a lattice (the message names the first cell that breaks it); when a
+/// material name is empty or not valid UTF-8, or a field name not valid UTF-8 (naming the array);
+/// when the file's declared sizes bring the estimated peak memory (budget.h: the file, every
+/// declared value as a double and as a sparse entry, the cells' offsets, and
+/// memory.bytes_per_cell_after per cell) above the limit.
 Problem read_fractions(const std::string& path, const MemoryLimit& memory = {});
 
 /// Writes `problem` to `path` through write_atomically, in options.format (automatic: by the

@@ -13,10 +13,10 @@
 
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
+#include "vamir/io/detail/vtk_dataset.h"
 #include "vamir/limits.h"
 #include "vamir/regular_file.h"
 #include "vamir/validate.h"
-#include "vamir/io/detail/vtk_dataset.h"
 
 namespace vamir::inline io {
 using namespace vamir::io::detail;  // the parsers of io/detail
@@ -311,8 +311,8 @@ Problem read_npy_fractions(const std::string& path, const NpyReadOptions& option
   MemoryBudget budget(options.memory);
   budget.charge_cells(cells_declared, 8, path);
   budget.charge(saturating_product(cells_declared * shape.materials, size_of(header.type) + 16),
-                path, "the array of " + std::to_string(cells_declared * shape.materials) +
-                          " values");
+                path,
+                "the array of " + std::to_string(cells_declared * shape.materials) + " values");
   Problem p;
   p.grid = npy_grid(shape, options, path);
   const CellIndex cells = p.grid.cell_count();

@@ -103,8 +103,7 @@ void check_point_counts(const std::array<std::int64_t, 3>& points, const std::st
 }
 
 void check_array_shape(const std::string& array, std::int64_t components, std::int64_t tuples,
-                       std::int64_t available, const std::string& source,
-                       MemoryBudget& budget) {
+                       std::int64_t available, const std::string& source, MemoryBudget& budget) {
   if (components < 1 || components > max_materials)
     throw InputError(source + ": array '" + array + "' has " + std::to_string(components) +
                      " components; the rule is 1 to " + std::to_string(max_materials));

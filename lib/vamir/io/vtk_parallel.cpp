@@ -110,8 +110,8 @@ VtkCellData read_structured(const XmlElement& dataset, const std::string& serial
   std::vector<VtkCellData> pieces;
   std::int64_t total = 0;
   for (const PieceFile& f : files) {
-    pieces.push_back(
-        in_piece(index, [&] { return read_vtk_xml_of_type(f.bytes, f.path, serial_type, budget); }));
+    pieces.push_back(in_piece(
+        index, [&] { return read_vtk_xml_of_type(f.bytes, f.path, serial_type, budget); }));
     total += pieces.back().grid.cell_count();
     if (total > max_cells)
       fail(index, "the pieces hold more than " + std::to_string(max_cells) + " cells");

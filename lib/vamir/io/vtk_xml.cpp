@@ -294,8 +294,7 @@ bool is_vtk_xml(std::string_view bytes) {
   return bytes.substr(0, 5) == "<?xml" || bytes.substr(0, 8) == "<VTKFile";
 }
 
-VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source,
-                         MemoryBudget& budget) {
+VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
   return XmlReader(bytes, source, budget).read();
 }
 

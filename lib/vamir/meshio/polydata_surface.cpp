@@ -12,7 +12,8 @@ namespace {
 
 // The words of the next line holding data, with `#` comments cut off; empty at the end of the
 // file. The last line needs no line break: OBJ and OFF do not require one, and editors and
-// exporters often leave it out (the counts of OFF and of vamir's `# vamir counts` catch cuts). `comment` receives the text of each whole-line comment passed on the way.
+// exporters often leave it out (the counts of OFF and of vamir's `# vamir counts` catch cuts).
+// `comment` receives the text of each whole-line comment passed on the way.
 template <class OnComment>
 std::vector<std::string_view> data_line(Scanner& s, OnComment&& comment) {
   while (!s.at_end()) {

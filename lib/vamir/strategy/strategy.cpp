@@ -9,8 +9,7 @@
 namespace vamir::inline strategy {
 namespace {
 
-void require(const std::optional<double>& value, const char* name, double least,
-             const char* rule) {
+void require(const std::optional<double>& value, const char* name, double least, const char* rule) {
   if (!value || (std::isfinite(*value) && *value >= least)) return;
   std::ostringstream msg;
   msg << name << " is " << *value << "; it must be " << rule;

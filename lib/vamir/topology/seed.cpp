@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "vamir/error.h"
+#include "vamir/limits.h"
 #include "vamir/topology/case_table.h"
 #include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/marching.h"
 #include "vamir/topology/noise_floor.h"
 #include "vamir/topology/vertex_labels.h"
-#include "vamir/limits.h"
 
 namespace vamir::inline topology {
 namespace {

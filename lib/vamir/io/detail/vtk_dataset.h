@@ -69,8 +69,7 @@ inline constexpr std::int64_t reader_bytes_per_value = 8 + 16;
 /// remaining file can hold no more; then charges its values to `budget`
 /// (reader_bytes_per_value each). \throw InputError naming `source` and the array.
 void check_array_shape(const std::string& array, std::int64_t components, std::int64_t tuples,
-                       std::int64_t available, const std::string& source,
-                       MemoryBudget& budget);
+                       std::int64_t available, const std::string& source, MemoryBudget& budget);
 
 /// The grid of point coordinates read from a file; a single z point makes it 2D.
 /// \throw InputError (via make_grid) when coordinates are not finite and increasing.
@@ -89,6 +88,5 @@ std::optional<double> to_double(std::string_view text);
 
 /// Shortest text that reads back as the same double.
 std::string format_double(double value);
-
 
 }  // namespace vamir::io::detail

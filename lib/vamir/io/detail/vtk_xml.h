@@ -18,8 +18,7 @@ bool is_vtk_xml(std::string_view bytes);
 /// uncompressed or vtkZLibDataCompressor. String arrays, point data and dataset field data are
 /// ignored.
 /// \throw InputError naming `source` and what is malformed, missing, inconsistent or truncated.
-VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source,
-                         MemoryBudget& budget);
+VtkCellData read_vtk_xml(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 
 /// As read_vtk_xml for a file that must hold a serial dataset of `type` (ImageData or
 /// RectilinearGrid): a piece of a parallel index.
