@@ -57,6 +57,7 @@ Problem surface_case(const GenerateArguments& args) {
   SurfaceGridOptions grid;
   if (args.options.resolution > 0) grid.resolution = args.options.resolution;
   grid.padding = args.padding;
+  grid.memory = args.options.memory;
   return surface_fractions(surfaces, grid);
 }
 

@@ -115,7 +115,7 @@ TEST(Budget, ChargesAccumulateAndRefuseAboveTheLimit) {
   EXPECT_EQ(budget.estimate(), 600);
   const std::string message = message_of([&] { budget.charge(500, "f.vti", "array 'b'"); });
   EXPECT_EQ(message,
-            "f.vti: array 'b' brings the estimated peak memory to 1100 bytes, above the limit of "
+            "f.vti: array 'b' brings the estimated peak memory to 1.1 KiB, above the limit of "
             "1000 bytes (--max-memory)");
   MemoryBudget cells({.bytes = 1000, .bytes_per_cell_after = 10});
   EXPECT_NO_THROW(cells.charge_cells(50, 10, "g.vtk"));  // 50 x (10 + 10)
@@ -134,7 +134,9 @@ TEST(Budget, EstimatesSaturateInsteadOfWrapping) {
 }
 
 TEST(Budget, ReconstructionEstimateGrowsWithDAndTau) {
-  const Problem p = generate_case("spheres", {.resolution = 6});
+  CaseOptions small;
+  small.resolution = 6;
+  const Problem p = generate_case("spheres", small);
   ReconstructOptions options;
   options.strategy = "plic";
   const std::int64_t at5 = reconstruct_memory_estimate(p, options);
@@ -153,11 +155,14 @@ TEST(Budget, ReconstructionEstimateGrowsWithDAndTau) {
 }
 
 TEST(Budget, GeneratorsAreChargedBeforeGenerating) {
-  EXPECT_THROW(generate_case("spheres", {.resolution = 512, .memory = {.bytes = 1 << 30}}),
-               InputError);
-  EXPECT_NO_THROW(generate_case("junction", {.memory = {.bytes = 1 << 30}}));
-  EXPECT_THROW(generate_case("voronoi", {.resolution = 2, .materials = max_voronoi_sites + 1}),
-               UsageError);
+  CaseOptions options;
+  options.memory.bytes = std::int64_t(1) << 30;
+  EXPECT_NO_THROW(generate_case("junction", options));
+  options.resolution = 512;  // 2^27 cells x 160 bytes: 20 GiB
+  EXPECT_THROW(generate_case("spheres", options), InputError);
+  options.resolution = 2;
+  options.materials = max_voronoi_sites + 1;
+  EXPECT_THROW(generate_case("voronoi", options), UsageError);
 }
 
 TEST(GeometryRange, RefusesSpacingsAndCoordinatesOutsideTheRange) {

@@ -1,6 +1,7 @@
 #include "vamir/grid.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -46,11 +47,11 @@ void check_increasing(const std::vector<double>& x, int axis, const std::string&
   }
 }
 
+// The shortest text that reads back as v (1e-250, not 1.0000000000000001e-250).
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, end);
 }
 
 void check_axis_range(const std::vector<double>& x, int axis, const std::string& source) {

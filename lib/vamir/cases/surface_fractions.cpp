@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "vamir/cases/cases.h"
 #include "vamir/cases/common.h"
 #include "vamir/error.h"
 #include "vamir/metric/score.h"
@@ -125,6 +126,9 @@ Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options) {
     cells[a] = inner + 2 * pad;
     origin[a] = (bounds.lo[a] + bounds.hi[a]) / 2 - cells[a] * h / 2;
   }
+  const std::int64_t count = std::int64_t(cells[0]) * cells[1] * cells[2];
+  check_memory(saturating_product(count, case_bytes_per_cell), options.memory, "generate mesh",
+               "the fitted grid of " + std::to_string(count) + " cells");
   return make_uniform_grid(3, cells, origin, {h, h, h});
 }
 

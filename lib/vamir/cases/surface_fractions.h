@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/problem.h"
 #include "vamir/reconstruction.h"
 
@@ -20,13 +21,16 @@ struct NamedSurface {
 struct SurfaceGridOptions {
   int resolution = 64;  ///< cells along the longest axis of the grid, padding included
   int padding = 1;      ///< cells added beyond the meshes' bounding box on each side (>= 0)
+  /// The memory limit: the grid's cells x case_bytes_per_cell (cases.h) are charged before it is
+  /// made.
+  MemoryLimit memory;
 };
 
 /// The uniform grid of cubic cells fitted around `bounds`: `resolution` cells along its longest
 /// axis (`padding` of them beyond the box at each end), every other axis the fewest cells that
 /// cover the box plus the padding, centred on the box.
 /// \throw UsageError when resolution <= 2 * padding, padding < 0, or the box is empty or not
-/// finite.
+/// finite; InputError when the grid's estimated memory exceeds options.memory (budget.h).
 Grid fitted_grid(const Box& bounds, const SurfaceGridOptions& options = {});
 
 /// The fractions of `surfaces` on fitted_grid(their bounding box, options): material 0 is

@@ -6,6 +6,7 @@
 #include "vamir/openfoam/fields.h"
 #include "vamir/openfoam/phases.h"
 #include "vamir/openfoam/poly_mesh.h"
+#include "vamir/utf8.h"
 #include "vamir/validate.h"
 
 namespace vamir::inline openfoam {
@@ -63,7 +64,11 @@ CaseRead read_case(const std::string& case_dir, const CaseReadOptions& options) 
   Problem& problem = result.problem;
   problem.grid = make_grid(lattice.dimension, lattice.nodes, case_dir);
   const std::vector<std::string> phases = phase_names(case_dir);
-  for (const std::string& phase : phases) problem.materials.push_back(phase);
+  for (std::size_t i = 0; i < phases.size(); ++i) {
+    check_material_name(phases[i], case_dir,
+                        "the name of phase " + std::to_string(i) + " of the case's `phases` list");
+    problem.materials.push_back(phases[i]);
+  }
   const auto cells = std::size_t(problem.grid.cell_count());
   std::vector<std::vector<double>> fractions(phases.size(), std::vector<double>(cells));
   const std::vector<std::string> fields =
