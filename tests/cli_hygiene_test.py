@@ -113,8 +113,8 @@ class Temp(TempDirTest):
 
 
 class MaterialNames(Temp):
-    """Issue item 4: names that are not UTF-8, or empty, refused by the readers naming the file
-    and the array, before any JSON output fails."""
+    """Names that are not UTF-8, or empty, refused by the readers naming the file and the array
+    (they used to be read, and every JSON output then failed naming no file)."""
 
     def junction(self, name, *extra):
         path = self.path(name)
@@ -172,7 +172,7 @@ class MaterialNames(Temp):
 
 
 class NonRegularFiles(Temp):
-    """Issue item 8: a directory or a FIFO named like a mesh is refused at once (a FIFO used to
+    """A directory or a FIFO named like a mesh is refused at once (a FIFO used to
     block forever, a directory to fail with std::bad_alloc)."""
 
     def test_directory_and_fifo(self):
@@ -208,7 +208,7 @@ class NonRegularFiles(Temp):
 
 
 class FinalNewline(Temp):
-    """Issue item 10: valid OBJ and OFF files without a final newline are read."""
+    """Valid OBJ and OFF files without a final newline are read (they were refused as cut)."""
 
     def test_obj_and_off_without_final_newline(self):
         for name, data in (("t.obj", TETRAHEDRON_OBJ), ("t.off", TETRAHEDRON_OFF)):
@@ -229,7 +229,8 @@ class FinalNewline(Temp):
 
 
 class GeometryRange(Temp):
-    """Issue item 6: spacings and coordinates outside the documented range refused."""
+    """Spacings and coordinates outside the documented range refused (spacing 1e-300 gave PLIC
+    an E of 72%, coordinates near 1e308 a partition defect)."""
 
     def legacy(self, name, spacing, origin="0 0 0"):
         text = ("# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
@@ -272,7 +273,7 @@ class GeometryRange(Temp):
 
 
 class DeclaredSizes(Temp):
-    """Issue item 7 and the must-show: a file of about 10 MB declaring 2^28 cells, in every
+    """A file of about 10 MB declaring 2^28 cells, in every
     fraction format, refused quickly with a small peak RSS and one line."""
 
     def files(self):
@@ -340,7 +341,7 @@ class DeclaredSizes(Temp):
 
 
 class AbsurdOptions(Temp):
-    """Issue items 7, 9 and 12: option values whose cost is absurd, or which are not numbers of
+    """Option values whose cost is absurd, or which are not numbers of
     the option's kind, refused at once with one line naming the option."""
 
     def setUp(self):
@@ -401,7 +402,8 @@ class AbsurdOptions(Temp):
 
 
 class QuietStderr(Temp):
-    """Issue item 12: OpenMesh prints nothing of its own on stderr during --split-regions."""
+    """OpenMesh prints nothing of its own on stderr during --split-regions (it printed
+    "PolyMeshT::add_face: complex edge" before vamir's own message)."""
 
     def test_split_regions_stderr_is_empty(self):
         problem = self.path("v.vti")
