@@ -453,7 +453,7 @@ TEST(ReconstructionFile, RejectsBrokenContentsWithOneLine) {
   }
   expect_input_error_naming(
       dir.file("missing.vtk"), [&] { read_reconstruction(dir.file("missing.vtk")); },
-      "cannot open");
+      "no such file");
 }
 
 TEST(ReconstructionFile, RejectsBrokenXmlAndPly) {
@@ -720,7 +720,6 @@ TEST(Region, RejectsMalformedFilesWithOneLine) {
       {"b.obj", "v 0 0 0\nf 1 2 3\n"},
       {"c.obj", "v 0 0\n"},
       {"d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n"},
-      {"e.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3"},
       {"a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"},
       {"b.off", "OFF\n100000000 1 0\n0 0 0\n"},
       {"c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"},
@@ -741,6 +740,13 @@ TEST(Region, RejectsMalformedFilesWithOneLine) {
     const std::string path = write_text(dir.file(name), bytes);
     expect_input_error_naming(path, [&] { read_region(path, 0, 3); });
   }
+  // OBJ and OFF need no final line break.
+  const std::string unterminated =
+      write_text(dir.file("e.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3");
+  EXPECT_EQ(read_region(unterminated, 0, 3).faces.size(), 1u);
+  const std::string unterminated_off =
+      write_text(dir.file("e.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2");
+  EXPECT_EQ(read_region(unterminated_off, 0, 3).faces.size(), 1u);
   EXPECT_THROW(read_region(dir.file("a.obj"), 0, 4), UsageError);
   EXPECT_THROW(read_region(dir.file("a.obj"), -1, 3), UsageError);
   EXPECT_THROW(read_region(dir.file("a.txt"), 0, 3), UsageError);
