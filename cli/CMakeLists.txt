@@ -9,6 +9,7 @@ add_executable(vamir
   input.cpp
   interrupt.cpp
   limit_options.cpp
+  output_paths.cpp
   plot_command.cpp
   reconstruct_command.cpp
   render_command.cpp

@@ -8,14 +8,15 @@
 
 #include "commands.h"
 #include "input.h"
+#include "output_paths.h"
 #include "vamir/error.h"
 #include "vamir/meshio/field_interpolation.h"
+#include "vamir/meshio/reconstruction_io.h"
+#include "vamir/metric/score.h"
 #include "vamir/picture/fraction_picture.h"
 #include "vamir/picture/mesh_picture.h"
 #include "vamir/picture/picture.h"
 #include "vamir/picture/render3d.h"
-#include "vamir/meshio/reconstruction_io.h"
-#include "vamir/metric/score.h"
 
 namespace vamir::cli {
 namespace {
@@ -41,7 +42,8 @@ bool error_colour(const RenderArguments& args) { return args.color == "error"; }
 // the scale given (pictures compared side by side need one scale).
 double print_error_scale(const RenderArguments& args, const std::vector<double>& values) {
   if (args.error_scale_percent > 0) {
-    std::cout << "colour scale: blue 0 to red " << args.error_scale_percent << "% (--error-scale)\n";
+    std::cout << "colour scale: blue 0 to red " << args.error_scale_percent
+              << "% (--error-scale)\n";
     return args.error_scale_percent / 100;
   }
   const double largest = values.empty() ? 0 : *std::max_element(values.begin(), values.end());
@@ -91,6 +93,9 @@ Image render_mesh_3d(const RenderArguments& args, const ReconstructionFile& file
 void run_render(const RenderArguments& args) {
   if (lower_extension(args.output) != ".png")
     throw UsageError("-o " + args.output + ": render writes PNG pictures (.png)");
+  check_output_file("-o", args.output);
+  check_distinct_paths({{"the input", args.input}, {"--fractions", args.fractions}},
+                       {{"-o", args.output}});
   Image image;
   if (is_reconstruction_file(args.input)) {
     const ReconstructionFile file = read_reconstruction_file(args.input);

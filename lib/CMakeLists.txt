@@ -6,6 +6,7 @@
 add_library(vamir_model STATIC
   vamir/atomic_file.cpp
   vamir/budget.cpp
+  vamir/output_transaction.cpp
   vamir/box_lattice.cpp
   vamir/fractions.cpp
   vamir/grid.cpp
