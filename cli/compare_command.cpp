@@ -21,6 +21,7 @@
 #include "report.h"
 #include "truth_options.h"
 #include "vamir/analysis/region_surfaces.h"
+#include "vamir/api/memory_estimate.h"
 #include "vamir/api/registry.h"
 #include "vamir/api/truth_files.h"
 #include "vamir/error.h"
@@ -136,7 +137,12 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
   check_outputs(args);
   const StrategyRegistry registry = default_registry();
 
-  const Problem problem = read_problem(args.input, args.input_options);
+  ReadOptions read = args.input_options;
+  read.memory.bytes_per_cell_after = reconstruct_bytes_per_cell;
+  const Problem problem = read_problem(args.input, read);
+  ReconstructOptions estimate = run;
+  estimate.memory = args.input_options.memory;
+  check_reconstruct_memory(problem, estimate);
   std::optional<TruthSurface> truth;
   if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs);
   if (!args.render.empty() && problem.grid.dimension != 2)

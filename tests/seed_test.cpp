@@ -9,8 +9,9 @@
 
 #include "topology_shapes.h"
 #include "vamir/cases/cases.h"
-#include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
+#include "vamir/limits.h"
+#include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/marching.h"
 #include "vamir/topology/noise_floor.h"
 
@@ -187,7 +188,7 @@ TEST(Marching, AmbiguousEntryLeavesTheCellUninitialized) {
 TEST(Seed, RejectsBadOptions) {
   const Problem p = cells_problem(2, {1, 1, 1}, {pure(A)});
   EXPECT_THROW(seed(p, {.subdivisions = 0}), UsageError);
-  EXPECT_THROW(seed(p, {.subdivisions = 65}), UsageError);
+  EXPECT_THROW(seed(p, {.subdivisions = max_subdivisions + 1}), UsageError);
   EXPECT_THROW(seed(p, {.max_sweeps = -1}), UsageError);
 }
 

@@ -3,15 +3,14 @@
 #include <chrono>
 #include <string>
 
-#include "vamir/topology/discrete_boundary.h"
 #include "vamir/error.h"
+#include "vamir/limits.h"
+#include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/seed_mesh.h"
 #include "vamir/topology/subcell_placement.h"
 
 namespace vamir::inline baselines {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

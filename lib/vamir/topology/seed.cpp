@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "vamir/error.h"
+#include "vamir/limits.h"
 #include "vamir/topology/case_table.h"
 #include "vamir/topology/discrete_boundary.h"
 #include "vamir/topology/marching.h"
@@ -13,8 +14,6 @@
 
 namespace vamir::inline topology {
 namespace {
-
-constexpr int max_subdivisions = 64;
 
 void check_options(const SeedOptions& options) {
   if (options.subdivisions < 1 || options.subdivisions > max_subdivisions) {
