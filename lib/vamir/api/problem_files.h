@@ -23,11 +23,11 @@ struct ReadOptions {
   std::optional<Vec3> origin;
   /// OpenFOAM case directories: the time directory to read, by name or value ("0.10" finds 0.1),
   /// or "latest". Unset: the latest time.
-  std::optional<std::string> time;
+  std::optional<std::string> time{};
   /// Every file reader: the memory limit and the run's cost per cell after reading (budget.h),
   /// checked against the sizes the file declares before they are allocated. Default: the
   /// default_memory_limit() and nothing after reading.
-  MemoryLimit memory;
+  MemoryLimit memory{};
 };
 
 /// A problem with what reading it involved beyond the file's own values.

@@ -31,7 +31,7 @@ struct ReconstructOptions {
   const CancelFlag* cancel = nullptr;
   /// The memory limit: a problem whose estimated peak (memory_estimate.h) exceeds it is refused
   /// before the Seed. Default: default_memory_limit() (budget.h).
-  MemoryLimit memory;
+  MemoryLimit memory{};
 };
 
 /// Wall times, seconds.

@@ -19,7 +19,7 @@ struct CaseOptions {
   int materials = 0;              ///< voronoi: number of regions K; 0: the default 8
   std::uint64_t random_seed = 1;  ///< voronoi: seed of the sites (the other cases ignore it)
   /// The memory limit: the case's cells x case_bytes_per_cell are charged before generating.
-  MemoryLimit memory;
+  MemoryLimit memory{};
 };
 
 /// Largest K of voronoi. A cell holds part of every site within reach of it, and each part is the

@@ -23,7 +23,7 @@ struct SurfaceGridOptions {
   int padding = 1;      ///< cells added beyond the meshes' bounding box on each side (>= 0)
   /// The memory limit: the grid's cells x case_bytes_per_cell (cases.h) are charged before it is
   /// made.
-  MemoryLimit memory;
+  MemoryLimit memory{};
 };
 
 /// The uniform grid of cubic cells fitted around `bounds`: `resolution` cells along its longest

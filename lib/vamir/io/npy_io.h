@@ -32,7 +32,7 @@ struct NpyReadOptions {
   Vec3 spacing{1, 1, 1};
   /// The memory limit; the header's shape is charged (the values as read and as sparse entries)
   /// before anything is allocated.
-  MemoryLimit memory;
+  MemoryLimit memory{};
 };
 
 /// Reads a .npy fraction file (whatever its extension) and validates it (vamir::validate).
