@@ -41,7 +41,15 @@ def snapshot(directory):
 
 
 def temporaries(directory):
-    return [rel for rel in snapshot(directory) if ".vamir-" in rel or ".tmp" in rel]
+    """The temporary names under `directory`, by name only: a running command may rename or
+    remove them while they are listed."""
+    found = []
+    for root, dirs, files in os.walk(directory):
+        for name in dirs + files:
+            rel = os.path.relpath(os.path.join(root, name), directory)
+            if ".vamir-" in rel or ".tmp" in rel:
+                found.append(rel)
+    return found
 
 
 def set_immutable(path, on):
