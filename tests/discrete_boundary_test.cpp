@@ -217,18 +217,33 @@ TEST(Quench, DifferentRandomSeedsBothConverge) {
   }
 }
 
+namespace {
+
+// 3x3 cells of material 0 with material 1 filling the upper-left cell (0, 2), only a corner
+// neighbour of the centre cell, and clipping the centre's corner by `fraction`.
+Problem corner_sliver(double fraction) {
+  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
+  cells[6] = {{1, 1.0}};
+  cells[4] = {{0, 1.0 - fraction}, {1, fraction}};
+  return three_by_three(cells);
+}
+
+// The 3D sliver limit applied to these 2D grids, which otherwise keep every sliver above 1e-4.
+DiscreteBoundaryOptions three_dimensional_sliver_rule() {
+  DiscreteBoundaryOptions options;
+  options.sliver_drop_limit_2d = options.sliver_drop_limit;
+  return options;
+}
+
+}  // namespace
+
 TEST(Slivers, IsolatedCornerSliverIsDropped) {
   // 3x3 cells: material 1 fills the upper-left cell, only a corner neighbour of the centre
   // cell, and clips the centre's corner. The centre's one subcell of 1 cannot touch it across a
   // face, so it would be an island: it is dropped.
-  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
-  cells[6] = {{1, 1.0}};                // (0, 2): pure 1, a corner neighbour only
-  cells[4] = {{0, 0.998}, {1, 0.002}};  // the centre: a sliver of 1
-  const Problem p = three_by_three(cells);
+  const Problem p = corner_sliver(0.002);
   Seed seed = all_discrete_seed(p, 5);
-  DiscreteBoundaryOptions options;
-  options.sliver_drop_limit_2d = options.sliver_drop_limit;  // the 3D rule, on a 2D grid
-  const DiscreteBoundaryResult r = discretized_boundary(p, seed, options);
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed, three_dimensional_sliver_rule());
   EXPECT_EQ(r.dropped_slivers, 1);
   EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 25}}));
   EXPECT_EQ(r.energy.size(), std::size_t(r.sweeps) + 2);
@@ -239,14 +254,9 @@ TEST(Slivers, IsolatedCornerSliverIsDropped) {
 TEST(Slivers, ASliverAboveTheDropLimitIsKept) {
   // The corner sliver again, now 3% of the cell: dropped, that would be the cell's error, with no
   // interface left in the cell for an evolution to give it back.
-  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
-  cells[6] = {{1, 1.0}};
-  cells[4] = {{0, 0.97}, {1, 0.03}};
-  const Problem p = three_by_three(cells);
+  const Problem p = corner_sliver(0.03);
   Seed seed = all_discrete_seed(p, 5);
-  DiscreteBoundaryOptions options;
-  options.sliver_drop_limit_2d = options.sliver_drop_limit;
-  const DiscreteBoundaryResult r = discretized_boundary(p, seed, options);
+  const DiscreteBoundaryResult r = discretized_boundary(p, seed, three_dimensional_sliver_rule());
   EXPECT_GT(0.03, DiscreteBoundaryOptions{}.sliver_drop_limit);
   EXPECT_EQ(r.dropped_slivers, 0);
   EXPECT_EQ(label_counts(seed, 4), (std::map<MaterialId, int>{{0, 24}, {1, 1}}));
@@ -255,10 +265,7 @@ TEST(Slivers, ASliverAboveTheDropLimitIsKept) {
 TEST(Slivers, TwoDimensionalSliversAreKept) {
   // In 2D a subcell is 4% of a cell and the evolution holds and regrows what the Seed gives
   // (active_interface.h): the corner sliver of 0.2% stays, to be shrunk to its volume.
-  std::vector<std::vector<MaterialFraction>> cells(9, {{0, 1.0}});
-  cells[6] = {{1, 1.0}};
-  cells[4] = {{0, 0.998}, {1, 0.002}};
-  const Problem p = three_by_three(cells);
+  const Problem p = corner_sliver(0.002);
   Seed seed = all_discrete_seed(p, 5);
   const DiscreteBoundaryResult r = discretized_boundary(p, seed);
   EXPECT_EQ(r.dropped_slivers, 0);
