@@ -2,7 +2,7 @@
 - every header's namespace is its folder's (lib/vamir/<module>/ -> vamir::inline <module>,
   its detail/ -> vamir::inline <module>::detail, lib/vamir/ -> vamir, mesh/vamir/<m>/ and
   levelset/vamir/levelset/ -> vamir::<m>);
-- no source file over 700 lines in lib/, mesh/, levelset/, cli/;
+- no source file over 700 lines in lib/, mesh/, levelset/, cli/, nor in tests/ and python/;
 - no folder with more than 20 translation units (.cpp) or more than 20 headers;
 - the metric and the comparison include no baseline; lib/ includes nothing of mesh/ or levelset/
   but in its facade (lib/vamir/api); OpenMesh only in mesh/vamir/analysis, OpenVDB only in
@@ -14,6 +14,8 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCE_ROOTS = ["lib", "mesh", "levelset", "cli"]
+# Held to the line limit only: tests may include what the module rules keep out of lib/.
+LINE_LIMITED_ROOTS = ["tests", "python"]
 MAX_LINES = 700
 MAX_PER_FOLDER = 20
 NAMESPACE = re.compile(r"^namespace ([\w:]+(?:::inline \w+)?[\w:]*) \{", re.M)
@@ -71,6 +73,21 @@ def check(path):
     return problems
 
 
+def long_test_files():
+    problems = []
+    for top in LINE_LIMITED_ROOTS:
+        for folder, _, files in os.walk(os.path.join(ROOT, top)):
+            for name in files:
+                if not name.endswith((".h", ".cpp", ".py")):
+                    continue
+                path = os.path.relpath(os.path.join(folder, name), ROOT)
+                with open(os.path.join(ROOT, path)) as f:
+                    lines = f.read().count("\n")
+                if lines > MAX_LINES:
+                    problems.append(f"{path}: {lines} lines, over {MAX_LINES}")
+    return problems
+
+
 def folder_problems():
     counts = {}
     for path in sources():
@@ -83,7 +100,7 @@ def folder_problems():
 
 def main():
     paths = sorted(sources())
-    problems = [p for path in paths for p in check(path)] + folder_problems()
+    problems = [p for path in paths for p in check(path)] + folder_problems() + long_test_files()
     for problem in problems:
         print("FAIL", problem)
     print(f"{len(paths) - len(problems)} passed, {len(problems)} failed")
