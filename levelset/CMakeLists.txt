@@ -11,6 +11,7 @@ add_library(vamir_levelset STATIC
   vamir/levelset/partition_mesh.cpp
   vamir/levelset/partition_volumes.cpp
   vamir/levelset/vdb_fractions.cpp
+  vamir/levelset/vdb_structure.cpp
   vamir/levelset/voxel_lattice.cpp
 )
 target_include_directories(vamir_levelset PUBLIC

@@ -42,6 +42,7 @@ vamir_test(strategy_comparison_test vamir::vamir)
 # formats_test writes VDB files the way other tools do, with OpenVDB itself.
 find_package(OpenVDB REQUIRED)
 vamir_test(formats_test vamir::vamir OpenVDB::openvdb)
+vamir_test(vdb_structure_test vamir::vamir OpenVDB::openvdb)
 vamir_test(interface_stats_test vamir::vamir)
 vamir_test(render_test vamir::vamir PNG::PNG)
 vamir_test(clip_test vamir::vamir)

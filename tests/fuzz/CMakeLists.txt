@@ -12,9 +12,10 @@ find_package(OpenVDB REQUIRED)
 
 function(vamir_fuzz_libraries target name)
   if(name STREQUAL "fractions_vdb")
-    # The .vdb reader is the one source of the level-set library that needs nothing else of it:
-    # compiled alone here, so fuzzing it does not wait for the level-set strategy to build.
-    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/levelset/vamir/levelset/vdb_fractions.cpp)
+    # The .vdb reader and its structure check are the sources of the level-set library that need
+    # nothing else of it: compiled alone here, so fuzzing it does not wait for the level-set strategy to build.
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/levelset/vamir/levelset/vdb_fractions.cpp
+      ${PROJECT_SOURCE_DIR}/levelset/vamir/levelset/vdb_structure.cpp)
     target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/levelset)
     target_link_libraries(${target} PRIVATE vamir_model OpenVDB::openvdb)
   elseif(name MATCHES "^fractions_")

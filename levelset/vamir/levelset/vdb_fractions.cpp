@@ -19,6 +19,7 @@
 
 #include "vamir/atomic_file.h"
 #include "vamir/error.h"
+#include "vamir/levelset/detail/vdb_structure.h"
 #include "vamir/limits.h"
 #include "vamir/regular_file.h"
 #include "vamir/utf8.h"
@@ -101,6 +102,7 @@ void check_header(const std::string& bytes, const std::string& path) {
 VdbContents read_contents(const std::string& path) {
   std::string bytes = read_regular_file(path);
   check_header(bytes, path);
+  detail::check_vdb_structure(bytes, path);
   // OpenVDB reads past the end of a cut file into values it never checks (string lengths, block
   // sizes); a stream that throws at its end stops it at the first such read.
   std::istringstream in(std::move(bytes));

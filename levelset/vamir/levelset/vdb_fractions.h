@@ -17,8 +17,11 @@
 // metadata item `vamir_dimension` of 2 marks a 2D problem (one layer of voxels in z).
 //
 // Damage: a file cut anywhere fails with an InputError (the reader stops at the end of the data).
-// A file whose bytes are corrupted but not cut is parsed by OpenVDB, which trusts the sizes it
-// reads: a corrupted string or block length may make it allocate that much before it fails.
+// OpenVDB trusts the lengths it reads and allocates what they declare before reading, so the
+// lengths it reads before any voxel (header, metadata, grid descriptors, delayed-load tables,
+// transforms) are checked against the file first (detail/vdb_structure.h); a corrupted length
+// inside a grid's voxel data sizes a buffer that the read then fails to fill, which costs
+// address space, not memory.
 //
 // Precision: vamir writes FloatGrids (float32, the type other tools expect of fog volumes), so
 // fractions read back rounded to float32 (a relative change of at most 2^-24 per value, after
