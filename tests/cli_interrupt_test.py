@@ -11,6 +11,8 @@ import tempfile
 import time
 import unittest
 
+import cli_support
+
 VAMIR = None
 # Generous for a loaded 2-core machine (the suite runs tests side by side): an idle one stops
 # within a second, the longest stage between two checks of the cancellation flag.
@@ -38,6 +40,7 @@ class Interrupt(unittest.TestCase):
         run = subprocess.Popen([VAMIR, "reconstruct", self.case, "-o", mesh, "--report", report,
                                 "--strategy", strategy],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        self.assertTrue(cli_support.wait_until_signals_are_watched(run))
         time.sleep(seconds)
         sent = time.monotonic()
         run.send_signal(signum)

@@ -114,10 +114,14 @@ class Outputs(TempDirTest):
     def test_a_signal_at_twenty_moments_leaves_all_outputs_or_none(self):
         reference_dir = self.path("reference")
         os.makedirs(reference_dir)
+        proc = subprocess.Popen([cli_support.executable, *self.reconstruct_args(reference_dir)],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # Moments count from the start of main, as in the runs below.
+        self.assertTrue(cli_support.wait_until_signals_are_watched(proc))
         started = time.monotonic()
-        r = run(*self.reconstruct_args(reference_dir))
+        _, err = proc.communicate(timeout=120)
         whole = time.monotonic() - started
-        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(proc.returncode, 0, err)
         reference = snapshot(reference_dir)
         deterministic = {k: v for k, v in reference.items() if k != "report.json"}
         with open(os.path.join(reference_dir, "report.json")) as f:
@@ -133,6 +137,7 @@ class Outputs(TempDirTest):
             signum = SIGNALS[i % len(SIGNALS)]
             proc = subprocess.Popen([cli_support.executable, *self.reconstruct_args(out_dir)],
                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            self.assertTrue(cli_support.wait_until_signals_are_watched(proc))
             time.sleep(at)
             writing_now = bool(temporaries(out_dir))
             proc.send_signal(signum)
@@ -167,6 +172,7 @@ class Outputs(TempDirTest):
         proc = subprocess.Popen([cli_support.executable, "generate", "spheres", "--res", "96",
                                  "-o", out], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 text=True)
+        self.assertTrue(cli_support.wait_until_signals_are_watched(proc))
         time.sleep(0.5)
         proc.send_signal(signal.SIGTERM)
         _, err = proc.communicate(timeout=60)

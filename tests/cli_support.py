@@ -2,10 +2,12 @@
 directory per test, the one-line input-error check and PNG sizes. A test script ends with
 main(), which takes the executable from its first argument and runs the script's tests."""
 import os
+import signal
 import struct
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 executable = None
@@ -13,6 +15,25 @@ executable = None
 
 def run(*args, cwd=None):
     return subprocess.run([executable, *map(str, args)], capture_output=True, text=True, cwd=cwd)
+
+
+def wait_until_signals_are_watched(proc, timeout=60):
+    """Returns once `proc` (a vamir command) blocks SIGINT and SIGTERM, which it does at the start
+    of main when its signal watcher starts (cli/interrupt.cpp); a signal sent earlier, while a
+    loaded machine is still loading the program's libraries, ends it by the signal's default
+    action, before it has done anything. False if it ended or the timeout passed first."""
+    wanted = (1 << (signal.SIGINT - 1)) | (1 << (signal.SIGTERM - 1))
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline and proc.poll() is None:
+        try:
+            with open(f"/proc/{proc.pid}/status") as f:
+                blocked = next(int(line.split()[1], 16) for line in f if line.startswith("SigBlk:"))
+        except (OSError, StopIteration):
+            return False
+        if blocked & wanted == wanted:
+            return True
+        time.sleep(0.01)
+    return False
 
 
 def png_size(path):
