@@ -98,7 +98,7 @@ void run_render(const RenderArguments& args) {
                        {{"-o", args.output}});
   Image image;
   if (is_reconstruction_file(args.input)) {
-    const ReconstructionFile file = read_reconstruction_file(args.input);
+    const ReconstructionFile file = read_reconstruction_file(args.input, args.input_options.memory);
     image = file.reconstruction.dimension == 2 ? render_mesh_2d(args, file.reconstruction)
                                                : render_mesh_3d(args, file);
   } else {

@@ -41,7 +41,8 @@ MaterialId material_by_name_or_id(const Problem& problem, const std::string& key
 }
 
 Reconstruction regions_reconstruction(const Problem& problem,
-                                      const std::vector<std::string>& regions) {
+                                      const std::vector<std::string>& regions,
+                                      const MemoryLimit& memory) {
   std::vector<Reconstruction> parts;
   std::vector<char> given(problem.material_count(), 0);
   for (const auto& region : regions) {
@@ -53,7 +54,7 @@ Reconstruction regions_reconstruction(const Problem& problem,
       throw UsageError("--region: material '" + problem.materials[m] + "' is given twice");
     given[m] = 1;
     const std::string path = region.substr(eq + 1);
-    Reconstruction part = read_region(path, m, problem.grid.dimension);
+    Reconstruction part = read_region(path, m, problem.grid.dimension, memory);
     // An inward-oriented surface would subtract its volume from the cells: refuse it.
     if (analysis::region_components(part, m).volume < 0)
       throw InputError(path +
@@ -88,14 +89,16 @@ void run_score(const ScoreArguments& args) {
     throw UsageError("score needs either a MESH file or --region MATERIAL=FILE options (not both)");
   const Problem problem = read_problem(args.fractions, args.input);
   const Reconstruction reconstruction = args.mesh.empty()
-                                            ? regions_reconstruction(problem, args.regions)
-                                            : read_reconstruction(args.mesh);
+                                            ? regions_reconstruction(problem, args.regions,
+                                                                     args.input.memory)
+                                            : read_reconstruction(args.mesh, args.input.memory);
   if (!args.mesh.empty()) check_mesh_fits(problem, reconstruction, args);
   const Score s = score(problem, reconstruction);
   std::optional<InterfaceDistance> distance;
   if (!args.truth.specs.empty())
     distance = interface_distance(problem.grid, reconstruction,
-                                  read_truth(problem, args.truth.specs), args.truth.distance);
+                                  read_truth(problem, args.truth.specs, args.input.memory),
+                                  args.truth.distance);
   if (args.json) {
     nlohmann::json j = score_json(problem, s);
     if (distance) j["truth"] = distance_json(problem, *distance, args.truth.distance);

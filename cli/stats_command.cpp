@@ -1,10 +1,11 @@
-// `vamir stats MESH [--json] [--bins N]`
+// `vamir stats MESH [--json] [--bins N] [--max-memory SIZE]`
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "limit_options.h"
 #include "vamir/analysis/interface_stats.h"
 #include "vamir/meshio/reconstruction_io.h"
 
@@ -15,6 +16,7 @@ struct StatsArguments {
   std::string mesh;
   analysis::InterfaceStatsOptions options;
   bool json = false;
+  MemoryLimit memory;
 };
 
 std::string material_name(const analysis::InterfaceStats& s, MaterialId m) {
@@ -120,7 +122,7 @@ void print_text(const std::string& path, const analysis::InterfaceStats& s) {
 }
 
 void run_stats(const StatsArguments& args) {
-  const Reconstruction r = read_reconstruction(args.mesh);
+  const Reconstruction r = read_reconstruction(args.mesh, args.memory);
   const analysis::InterfaceStats s = analysis::interface_stats(r, args.options);
   if (args.json)
     std::cout << std::setw(2) << stats_json(s) << "\n";
@@ -146,6 +148,7 @@ void add_stats_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   cmd->add_flag("--json", args->json, "Print JSON (with histograms)");
+  add_memory_option(cmd, args->memory);
   cmd->callback([args] { run_stats(*args); });
 }
 

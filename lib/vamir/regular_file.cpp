@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -67,6 +68,16 @@ std::string read_regular_file(const std::string& path) {
     done += std::size_t(n);
   }
   return bytes;
+}
+
+std::string read_regular_file(const std::string& path, MemoryBudget& budget) {
+  check_regular_file(path);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec)
+    budget.charge(std::int64_t(std::min<std::uintmax_t>(size, std::uintmax_t(1) << 62)), path,
+                  "the file's " + std::to_string(size) + " bytes");
+  return read_regular_file(path);
 }
 
 }  // namespace vamir

@@ -6,6 +6,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "memory_limit.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/cases/cases.h"
 #include "vamir/error.h"
@@ -34,9 +35,10 @@ std::optional<Vec3> optional_vec3(const py::object& value, const char* name, dou
 }
 
 std::shared_ptr<Problem> read(const std::string& path, const py::object& spacing,
-                              const py::object& origin) {
+                              const py::object& origin, std::optional<std::int64_t> max_memory) {
   const ReadOptions options{.spacing = optional_vec3(spacing, "spacing", 1),
-                            .origin = optional_vec3(origin, "origin", 0)};
+                            .origin = optional_vec3(origin, "origin", 0),
+                            .memory = memory_limit(max_memory)};
   py::gil_scoped_release release;
   return std::make_shared<Problem>(read_problem(path, options));
 }
@@ -110,24 +112,31 @@ Raises ValueError (vamir.InputError) naming the cell and the rule it breaks, as 
       .def("__repr__", &problem_repr);
 
   m.def("read", &read, py::arg("path"), py::kw_only(), py::arg("spacing") = py::none(),
-        py::arg("origin") = py::none(), R"doc(
+        py::arg("origin") = py::none(), py::arg("max_memory") = py::none(), R"doc(
 Reads and validates a fraction file by its extension: .npy, .vdb, or VTK (.vtk, .vti, .vtr).
 spacing and origin (one value or one per axis) apply to .npy files, which carry no grid.
+max_memory: bytes reading may plan to hold, as the CLI's --max-memory; None: 80% of the
+available memory. A file whose declared sizes exceed it is refused before they are allocated.
 Raises ValueError (vamir.InputError) naming the file, and the cell and rule where a fraction is
-wrong, with the message the CLI prints.)doc");
+wrong, or the estimate and the limit, with the message the CLI prints.)doc");
 
   m.def(
       "generate",
-      [](const std::string& name, int res, int materials, std::uint64_t seed) {
-        return std::make_shared<Problem>(generate_case(
-            name, {.resolution = res, .materials = materials, .random_seed = seed, .memory = {}}));
+      [](const std::string& name, int res, int materials, std::uint64_t seed,
+         std::optional<std::int64_t> max_memory) {
+        return std::make_shared<Problem>(generate_case(name, {.resolution = res,
+                                                              .materials = materials,
+                                                              .random_seed = seed,
+                                                              .memory = memory_limit(max_memory)}));
       },
       py::arg("case"), py::kw_only(), py::arg("res") = CaseOptions{}.resolution,
       py::arg("materials") = CaseOptions{}.materials, py::arg("seed") = CaseOptions{}.random_seed,
-      R"doc(
+      py::arg("max_memory") = py::none(), R"doc(
 One of the paper's analytic cases (section 6) with exact fractions, as `vamir generate`.
 res: cells per axis (0: the case's default); materials: voronoi's region count (0: 8);
-seed: voronoi's random sites. Raises ValueError on an unknown case, listing the known ones.)doc");
+seed: voronoi's random sites; max_memory: as vamir.read, checked before generating.
+Raises ValueError on an unknown case, listing the known ones, or when the case's estimated
+memory exceeds max_memory.)doc");
 
   m.def("cases", &case_names, "The names of the generated cases, in a fixed order.");
   m.def("case_description", &case_description, py::arg("case"),

@@ -6,9 +6,11 @@
 
 #include "bindings.h"
 #include "interrupt.h"
+#include "memory_limit.h"
 #include "mesh_object.h"
 #include "seed_object.h"
 #include "vamir/analysis/region_surfaces.h"
+#include "vamir/api/memory_estimate.h"
 #include "vamir/api/registry.h"
 #include "vamir/strategy/compare.h"
 #include "vamir/topology/seed_mesh.h"
@@ -25,6 +27,7 @@ struct RunArguments {
   std::optional<int> max_sweeps;
   double noise_floor = SeedOptions{}.noise_floor;
   bool bridge_islands = SeedOptions{}.bridge_islands;
+  MemoryLimit memory{};  ///< the max_memory keyword
 
   SeedOptions seed_options() const {
     return {.subdivisions = D,
@@ -39,6 +42,11 @@ struct RunArguments {
             .tolerance = tolerance,
             .max_sweeps = max_sweeps,
             .random_seed = seed};
+  }
+  /// Throws, before the Seed, when the run's estimated peak (memory_estimate.h) exceeds memory.
+  void check_memory(const Problem& problem) const {
+    check_reconstruct_memory(
+        problem, {.seed = seed_options(), .evolution = parameters(), .memory = memory});
   }
 };
 
@@ -62,9 +70,14 @@ py::dict parameter_dict(const ParameterList& parameters) {
 }
 
 SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_sweeps,
-                     double noise_floor, bool bridge_islands) {
+                     double noise_floor, bool bridge_islands,
+                     std::optional<std::int64_t> max_memory) {
   SeedObject object;
   object.random_seed = seed;
+  RunArguments estimate;
+  estimate.D = D;
+  estimate.memory = memory_limit(max_memory);
+  estimate.check_memory(problem);
   py::gil_scoped_release release;
   object.seed =
       vamir::seed(problem, {.subdivisions = D,
@@ -87,7 +100,8 @@ std::shared_ptr<MeshObject> run_reconstruct(std::shared_ptr<Problem> problem,
                              .evolution = a.parameters(),
                              .registry = registry.get(),
                              .progress = run.observer(),
-                             .cancel = run.flag()};
+                             .cancel = run.flag(),
+                             .memory = a.memory};
   check_options(options);
   auto object = std::make_shared<MeshObject>();
   object->result = run.run([problem, registry, options] { return reconstruct(*problem, options); });
@@ -122,6 +136,7 @@ py::list run_compare(std::shared_ptr<Problem> problem, const std::vector<std::st
   options.parameters = a.parameters();
   options.keep_meshes = KeepMeshes::yes;  // for the components and the rows' meshes
   options.cancel = run.flag();
+  a.check_memory(*problem);
   Comparison comparison = run.run(
       [problem, registry, options] { return compare_strategies(*problem, *registry, options); });
   py::list rows;
@@ -194,12 +209,15 @@ every mixed cell, the start of both evolutions. Made by vamir.seed.)doc")
         py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
         py::arg("max_sweeps") = SeedOptions{}.max_sweeps,
         py::arg("noise_floor") = SeedOptions{}.noise_floor,
-        py::arg("bridge_islands") = SeedOptions{}.bridge_islands, R"doc(
+        py::arg("bridge_islands") = SeedOptions{}.bridge_islands,
+        py::arg("max_memory") = py::none(), R"doc(
 Runs the topology pipeline: D subcells per cell axis (1 to 64; the paper's D = 5), seed the
 quenched Potts model's random seed, max_sweeps its cap on sweeps, noise_floor the fraction below
 which solver haze gets no subcells (0 keeps every fraction), bridge_islands whether islands of
 spray and films thinner than a cell are joined to their material (as the CLI's --noise-floor and
---bridge-islands).)doc");
+--bridge-islands). max_memory: bytes the run may plan to hold, as the CLI's --max-memory (None:
+80% of the available memory); a run whose estimated peak exceeds it raises ValueError before
+the Seed.)doc");
 
   m.def(
       "strategies", [] { return default_registry().names(); },
@@ -210,13 +228,14 @@ spray and films thinner than a cell are joined to their material (as the CLI's -
       [](std::shared_ptr<Problem> problem, const std::string& strategy, int D, std::uint64_t seed,
          std::optional<double> alpha, std::optional<double> beta, std::optional<double> tau,
          std::optional<int> max_sweeps, std::optional<double> tolerance, double noise_floor,
-         bool bridge_islands, const std::string& save_levelsets, py::object progress) {
+         bool bridge_islands, const std::string& save_levelsets, py::object progress,
+         std::optional<std::int64_t> max_memory) {
         if (!save_levelsets.empty() && strategy != "levelset")
           throw UsageError("save_levelsets needs strategy='levelset'");
-        return run_reconstruct(
-            std::move(problem), strategy,
-            {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor, bridge_islands},
-            save_levelsets, std::move(progress));
+        return run_reconstruct(std::move(problem), strategy,
+                               {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor,
+                                bridge_islands, memory_limit(max_memory)},
+                               save_levelsets, std::move(progress));
       },
       py::arg("problem"), py::arg("strategy") = "explicit", py::kw_only(),
       py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
@@ -224,7 +243,7 @@ spray and films thinner than a cell are joined to their material (as the CLI's -
       py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("noise_floor") = SeedOptions{}.noise_floor,
       py::arg("bridge_islands") = SeedOptions{}.bridge_islands, py::arg("save_levelsets") = "",
-      py::arg("progress") = py::none(), R"doc(
+      py::arg("progress") = py::none(), py::arg("max_memory") = py::none(), R"doc(
 Seeds `problem`, evolves the Seed with the named strategy and scores the result, as
 `vamir reconstruct`; returns a vamir.Reconstruction whose `report` is the CLI's report.
 
@@ -238,24 +257,28 @@ save_levelsets: levelset only, write the final level sets there (.vdb).
 progress: called as progress(sweep, error) after every sweep with the strategy's own estimate;
 an exception it raises stops the run. The GIL is released during the run; Ctrl-C raises
 KeyboardInterrupt within a fraction of a second. Deterministic for any thread count.
-Raises ValueError on an unknown strategy or a rejected parameter.)doc");
+max_memory: as vamir.seed.
+Raises ValueError on an unknown strategy or a rejected parameter, or (vamir.InputError, the
+CLI's message naming the estimate and the limit) when the estimated peak exceeds max_memory.)doc");
 
   m.def(
       "compare",
       [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies,
          int D, std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
          std::optional<double> tau, std::optional<int> max_sweeps,
-         std::optional<double> tolerance, double noise_floor, bool bridge_islands) {
-        return run_compare(
-            std::move(problem), strategies.value_or(std::vector<std::string>{}),
-            {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor, bridge_islands});
+         std::optional<double> tolerance, double noise_floor, bool bridge_islands,
+         std::optional<std::int64_t> max_memory) {
+        return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
+                           {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor,
+                            bridge_islands, memory_limit(max_memory)});
       },
       py::arg("problem"), py::arg("strategies") = py::none(), py::kw_only(),
       py::arg("D") = SeedOptions{}.subdivisions, py::arg("seed") = SeedOptions{}.random_seed,
       py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
       py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("noise_floor") = SeedOptions{}.noise_floor,
-      py::arg("bridge_islands") = SeedOptions{}.bridge_islands, R"doc(
+      py::arg("bridge_islands") = SeedOptions{}.bridge_islands,
+      py::arg("max_memory") = py::none(), R"doc(
 Runs each strategy (None: all, in registration order) from one Seed and scores each output with
 the metric, as `vamir compare --json`: one dict per strategy with the score's keys, name,
 mean_normal_angle (radians), interface_mismatch, seconds, iterations, parameters, each

@@ -5,6 +5,7 @@
 
 #include "arrays.h"
 #include "bindings.h"
+#include "memory_limit.h"
 #include "mesh_object.h"
 #include "vamir/api/result_files.h"
 
@@ -18,11 +19,13 @@ py::dict data_arrays(const std::vector<DataArray>& arrays) {
   return d;
 }
 
-std::shared_ptr<MeshObject> read_mesh(const std::string& path) {
+std::shared_ptr<MeshObject> read_mesh(const std::string& path,
+                                      std::optional<std::int64_t> max_memory) {
+  const MemoryLimit memory = memory_limit(max_memory);
   auto object = std::make_shared<MeshObject>();
   {
     py::gil_scoped_release release;
-    ReconstructionFile file = read_reconstruction_file(path);
+    ReconstructionFile file = read_reconstruction_file(path, memory);
     object->result.reconstruction = std::move(file.reconstruction);
     object->face_arrays = std::move(file.face_arrays);
     object->point_arrays = std::move(file.point_arrays);
@@ -154,9 +157,13 @@ face's cell_error, and `fields`, cell fields of the problem interpolated onto th
            "arrays as cell data). Needs the meshio package.")
       .def("__repr__", &mesh_repr);
 
-  m.def("read_reconstruction", &read_mesh, py::arg("path"), R"doc(
+  m.def("read_reconstruction", &read_mesh, py::arg("path"), py::kw_only(),
+        py::arg("max_memory") = py::none(), R"doc(
 Reads a reconstruction file (.vtk, .vtp, .ply, .obj with front_material and back_material).
-Raises ValueError (vamir.InputError) naming the file when it is truncated or malformed.)doc");
+max_memory: as vamir.read; the file's size and declared sizes (counts, and in .vtp each binary
+array's decoded or zlib-decompressed size) are checked against it before they are allocated.
+Raises ValueError (vamir.InputError) naming the file when it is truncated or malformed, or the
+estimate and the limit when reading it would exceed max_memory.)doc");
 }
 
 }  // namespace vamir::python

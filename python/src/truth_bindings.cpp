@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
+#include "memory_limit.h"
 #include "mesh_object.h"
 #include "vamir/api/truth_files.h"
 #include "vamir/truth/interface_distance.h"
@@ -37,12 +38,14 @@ py::dict pair_dict(const Problem& problem, const PairDistance& p, double cell_wi
 }
 
 py::dict truth_distance(const Problem& problem, const MeshObject& mesh,
-                        const std::vector<std::string>& truth, double samples_per_cell) {
+                        const std::vector<std::string>& truth, double samples_per_cell,
+                        std::optional<std::int64_t> max_memory) {
   const DistanceOptions options{.samples_per_cell = samples_per_cell};
+  const MemoryLimit memory = memory_limit(max_memory);
   InterfaceDistance d;
   {
     py::gil_scoped_release release;
-    d = interface_distance(problem.grid, mesh.mesh(), read_truth(problem, truth), options);
+    d = interface_distance(problem.grid, mesh.mesh(), read_truth(problem, truth, memory), options);
   }
   py::dict out;
   out["cell_width"] = d.cell_width;
@@ -61,14 +64,17 @@ py::dict truth_distance(const Problem& problem, const MeshObject& mesh,
 
 void bind_truth(py::module_& m) {
   m.def("truth_distance", &truth_distance, py::arg("problem"), py::arg("mesh"), py::arg("truth"),
-        py::kw_only(), py::arg("samples_per_cell") = DistanceOptions{}.samples_per_cell, R"doc(
+        py::kw_only(), py::arg("samples_per_cell") = DistanceOptions{}.samples_per_cell,
+        py::arg("max_memory") = py::none(), R"doc(
 The distance from `mesh`'s interfaces to the true surface and back, per material pair, as the
 `truth` section of `vamir score --truth ... --json`: cell_width, spacing, samples_per_cell,
 unmatched areas, `all` (every matched pair pooled) and `pairs`, each with to_truth, from_truth
 and two_sided {mean, p95, max} in world units and {mean, p95, max}_cells in cell widths.
 `truth` lists the specs of --truth: ["case:NAME"] (a generated case's exact model), or closed
 surface files, "FILE" (the material named after its stem) or "MATERIAL=FILE".
-Raises ValueError on an unknown case or material, or a surface that cannot be read.)doc");
+max_memory: as vamir.read_reconstruction, for each surface file.
+Raises ValueError on an unknown case or material, or a surface that cannot be read or whose
+declared sizes exceed max_memory.)doc");
 }
 
 }  // namespace vamir::python

@@ -37,7 +37,8 @@ MaterialId background(const Problem& problem, const std::vector<char>& named) {
 
 }  // namespace
 
-TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs) {
+TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs,
+                        const MemoryLimit& memory) {
   if (specs.empty()) throw UsageError("--truth needs a surface file or case:NAME");
   if (specs[0].starts_with(case_prefix)) {
     if (specs.size() > 1)
@@ -60,7 +61,7 @@ TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& 
     named[m] = 1;
     if (problem.grid.dimension != 3)
       throw UsageError("--truth " + spec + ": surface files are truths of 3D problems only");
-    surfaces.push_back({problem.materials[m], path, read_region(path, m, 3)});
+    surfaces.push_back({problem.materials[m], path, read_region(path, m, 3, memory)});
     materials.push_back(m);
   }
   // The partition's materials are k + 1 for surfaces[k] and 0 for the background.

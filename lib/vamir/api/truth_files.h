@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/problem.h"
 #include "vamir/truth/truth_surface.h"
 
@@ -19,8 +20,9 @@ namespace vamir::inline api {
 /// mesh makes them (cases::surface_partition).
 /// \throw UsageError when `specs` is empty, mixes a case with files, names an unknown material
 ///        (listing the known ones) or one twice, or no background can be told; as case_truth.
-/// \throw InputError when a file cannot be read (meshio::read_region), or as surface_partition
-///        (open, misoriented or crossing surfaces).
-TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs);
+/// \throw InputError when a file cannot be read or its declared sizes exceed `memory`
+///        (meshio::read_region), or as surface_partition (open, misoriented or crossing surfaces).
+TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs,
+                        const MemoryLimit& memory = {});
 
 }  // namespace vamir::inline api

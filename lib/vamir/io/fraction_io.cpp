@@ -254,10 +254,8 @@ VtkCellDataOut arrays_out(const Problem& problem, WriteOptions::Layout layout) {
 }  // namespace
 
 Problem read_fractions(const std::string& path, const MemoryLimit& memory) {
-  const std::string bytes = read_regular_file(path);
   MemoryBudget budget(memory);
-  budget.charge(std::int64_t(bytes.size()), path,
-                "the file's " + std::to_string(bytes.size()) + " bytes");
+  const std::string bytes = read_regular_file(path, budget);
   if (is_vtk_legacy(bytes)) return problem_from(read_vtk_legacy(bytes, path, budget), path);
   if (is_vtk_xml(bytes)) return problem_from(read_vtk_xml(bytes, path, budget), path);
   throw InputError(path +

@@ -98,6 +98,19 @@ void Scanner::require_fits(std::int64_t count, std::int64_t bytes_each, std::int
          std::to_string(remaining()) + " bytes left in the file");
 }
 
+void Scanner::charge(std::int64_t count, std::int64_t bytes_each, std::string_view what) const {
+  if (budget_)
+    budget_->charge(saturating_product(count, bytes_each), source_,
+                    "declaring " + std::to_string(count) + " " + std::string(what));
+}
+
+void Scanner::charge_growth(std::size_t items, std::int64_t bytes_each,
+                            std::string_view what) const {
+  if (budget_ && items % growth_chunk == 0)
+    budget_->charge(saturating_product(std::int64_t(growth_chunk), bytes_each), source_,
+                    "reading " + std::to_string(items) + " " + std::string(what));
+}
+
 void Scanner::fail_truncated() const {
   fail("the file ends in the middle of a line (is it truncated?)");
 }

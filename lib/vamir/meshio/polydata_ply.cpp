@@ -59,7 +59,8 @@ enum class PlyFormat { ascii, little, big };
 
 class PlyReader {
  public:
-  PlyReader(std::string_view bytes, const std::string& source) : s_(bytes, source) {}
+  PlyReader(std::string_view bytes, const std::string& source, MemoryBudget& budget)
+      : s_(bytes, source, &budget) {}
 
   PolyData read() {
     read_header();
@@ -213,6 +214,7 @@ class PlyReader {
     if (edge && std::count(ends.begin(), ends.end(), -1) > 0)
       s_.fail("the edge element lacks vertex1 or vertex2");
     const bool kept = vertex || face || edge;
+    charge(e, kept);
     if (vertex) data_.points.reserve(std::size_t(e.count));
     std::map<std::string, std::vector<double>>& arrays = vertex ? point_arrays_
                                                          : face ? face_arrays_
@@ -245,6 +247,10 @@ class PlyReader {
             if (i == indices && !(v >= 0 && v <= double(max_mesh_indices)))
               s_.fail(what + ": a vertex index out of range");
             list.push_back(std::int64_t(v));
+            // charge() counts three references per face; longer polygons are charged as read.
+            if (i == indices && k >= 3)
+              s_.charge_growth(++extra_references_, mesh_bytes_per_index,
+                               "polygon vertex references beyond three");
           }
           if (i == indices) data_.polys.add(list);
           continue;
@@ -271,6 +277,22 @@ class PlyReader {
     }
   }
 
+  // What reading keeps of each of the element's items: a point, a triangle or a segment, and a
+  // value per other scalar property.
+  void charge(const ElementDeclaration& e, bool kept) {
+    if (!kept) return;
+    const std::int64_t scalars = std::count_if(e.properties.begin(), e.properties.end(),
+                                               [](const Property& p) { return !p.list_count; });
+    const std::int64_t held = e.name == "vertex" ? mesh_bytes_per_point + (scalars - 3) *
+                                                                              mesh_bytes_per_value
+                              : e.name == "face"
+                                  ? mesh_bytes_per_cell + 3 * mesh_bytes_per_index +
+                                        scalars * mesh_bytes_per_value
+                                  : mesh_bytes_per_cell + 2 * mesh_bytes_per_index +
+                                        (scalars - 2) * mesh_bytes_per_value;
+    s_.charge(e.count, held, "'" + e.name + "' elements");
+  }
+
   // Cell arrays run over the lines (edges) and then the polygons (faces); a property is kept
   // when every kind of cell present has it.
   void assemble_cell_arrays() {
@@ -293,6 +315,7 @@ class PlyReader {
   bool have_format_ = false;
   std::vector<ElementDeclaration> elements_;
   std::map<std::string, std::vector<double>> point_arrays_, face_arrays_, edge_arrays_;
+  std::size_t extra_references_ = 0;
 };
 
 // Writing.
@@ -388,8 +411,8 @@ class PlyWriter {
 
 }  // namespace
 
-PolyData read_ply(std::string_view bytes, const std::string& source) {
-  return PlyReader(bytes, source).read();
+PolyData read_ply(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
+  return PlyReader(bytes, source, budget).read();
 }
 
 void write_ply(const PolyData& data, std::ostream& out, Encoding encoding) {

@@ -62,7 +62,8 @@ std::optional<std::pair<std::int64_t, std::int64_t>> material_group(std::string_
 
 class ObjReader {
  public:
-  ObjReader(std::string_view bytes, const std::string& source) : s_(bytes, source) {}
+  ObjReader(std::string_view bytes, const std::string& source, MemoryBudget& budget)
+      : s_(bytes, source, &budget) {}
 
   PolyData read() {
     const auto on_comment = [this](const std::vector<std::string_view>& words) {
@@ -76,6 +77,7 @@ class ObjReader {
         if (std::int64_t(data_.points.size()) >= max_mesh_points) s_.fail("too many vertices");
         data_.points.push_back(
             {number(s_, words[1], "x"), number(s_, words[2], "y"), number(s_, words[3], "z")});
+        s_.charge_growth(data_.points.size(), mesh_bytes_per_point, "vertices");
       } else if (key == "f" || key == "l") {
         add_cell(words, key == "f" ? data_.polys : data_.lines,
                  key == "f" ? poly_groups_ : line_groups_);
@@ -128,6 +130,10 @@ class ObjReader {
     }
     cells.add(vertices_);
     groups.push_back(group_);
+    s_.charge_growth(std::size_t(data_.cell_count()), mesh_bytes_per_cell + sizeof(group_),
+                     "faces");
+    for (std::size_t k = 0; k < vertices_.size(); ++k)
+      s_.charge_growth(++references_, mesh_bytes_per_index, "vertex references");
   }
 
   void check_counts() {
@@ -161,6 +167,7 @@ class ObjReader {
   std::optional<std::pair<std::int64_t, std::int64_t>> counts_;
   std::map<std::int64_t, std::string> names_;
   std::vector<std::int64_t> vertices_;
+  std::size_t references_ = 0;
 };
 
 // Faces grouped by their materials; a plain surface (no material arrays) has no groups.
@@ -187,7 +194,8 @@ void write_obj_cells(std::ostream& out, const Cells& cells, char key, const Arra
 
 class OffReader {
  public:
-  OffReader(std::string_view bytes, const std::string& source) : s_(bytes, source) {}
+  OffReader(std::string_view bytes, const std::string& source, MemoryBudget& budget)
+      : s_(bytes, source, &budget) {}
 
   PolyData read() {
     auto words = data_line(s_);
@@ -209,9 +217,12 @@ class OffReader {
     const std::int64_t faces = whole_number(s_, words[1], "the face count");
     s_.require_fits(vertices, 6, max_mesh_points, "vertices");
     s_.require_fits(faces, 2, max_mesh_faces, "faces");
+    s_.charge(vertices, mesh_bytes_per_point, "vertices");
+    s_.charge(faces, mesh_bytes_per_cell + 3 * mesh_bytes_per_index, "faces");
     data_.points.reserve(std::size_t(vertices));
     for (std::int64_t i = 0; i < vertices; ++i) read_vertex(homogeneous);
     std::vector<std::int64_t> cell;
+    std::size_t extra_references = 0;
     for (std::int64_t f = 0; f < faces; ++f) {
       words = data_line(s_);
       if (words.empty())
@@ -226,6 +237,10 @@ class OffReader {
         if (v < 0 || v > max_mesh_indices)
           s_.fail("vertex index " + std::to_string(v) + " out of range");
         cell.push_back(v);
+        // The faces were charged three references each; longer polygons are charged as read.
+        if (k > 3)
+          s_.charge_growth(++extra_references, mesh_bytes_per_index,
+                           "polygon vertex references beyond three");
       }
       data_.polys.add(cell);
     }
@@ -271,6 +286,8 @@ PolyData read_binary_stl(Scanner& s) {
            std::to_string(stl_header + std::uint64_t(count) * stl_triangle) +
            " bytes) but the file has " + std::to_string(s.bytes().size()) + " bytes");
   s.require_fits(count, stl_triangle, max_mesh_faces, "triangles");
+  s.charge(count, 3 * mesh_bytes_per_point + mesh_bytes_per_cell + 3 * mesh_bytes_per_index,
+           "triangles");
   data.points.reserve(3 * std::size_t(count));
   for (std::uint32_t t = 0; t < count; ++t) {
     s.take(12, "a normal");
@@ -320,20 +337,23 @@ PolyData read_ascii_stl(Scanner& s) {
       if (std::int64_t(data.points.size()) >= 3 * max_mesh_faces) s.fail("too many vertices");
       cell.push_back(std::int64_t(data.points.size()));
       data.points.push_back({s.real("x"), s.real("y"), s.real("z")});
+      s.charge_growth(data.points.size(), mesh_bytes_per_point + mesh_bytes_per_index,
+                      "vertices");
       word = s.token();
     }
     if (!same_keyword(word, "endloop"))
       s.fail("expected 'vertex' or 'endloop', found " + quoted(word));
     expect_word(s, "endfacet");
     data.polys.add(cell);
+    s.charge_growth(std::size_t(data.polys.count()), mesh_bytes_per_cell, "facets");
   }
   return data;
 }
 
 }  // namespace
 
-PolyData read_obj(std::string_view bytes, const std::string& source) {
-  return ObjReader(bytes, source).read();
+PolyData read_obj(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
+  return ObjReader(bytes, source, budget).read();
 }
 
 void write_obj(const PolyData& data, std::ostream& out) {
@@ -350,12 +370,12 @@ void write_obj(const PolyData& data, std::ostream& out) {
   write_obj_cells(out, data.polys, 'f', front, back, data.verts.count() + data.lines.count());
 }
 
-PolyData read_off(std::string_view bytes, const std::string& source) {
-  return OffReader(bytes, source).read();
+PolyData read_off(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
+  return OffReader(bytes, source, budget).read();
 }
 
-PolyData read_stl(std::string_view bytes, const std::string& source) {
-  Scanner s(bytes, source);
+PolyData read_stl(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
+  Scanner s(bytes, source, &budget);
   if (looks_binary(bytes)) return read_binary_stl(s);
   s.skip_whitespace();
   if (!same_keyword(bytes.substr(s.position(), 5), "solid"))

@@ -60,7 +60,8 @@ std::optional<ValueKind> legacy_type(std::string_view name) {
 
 class LegacyReader {
  public:
-  LegacyReader(std::string_view bytes, const std::string& source) : s_(bytes, source) {}
+  LegacyReader(std::string_view bytes, const std::string& source, MemoryBudget& budget)
+      : s_(bytes, source, &budget) {}
 
   PolyData read() {
     read_header();
@@ -221,6 +222,7 @@ class LegacyReader {
 
   std::vector<std::string> read_strings(std::int64_t count, std::string_view what) {
     s_.require_fits(count, 1, max_mesh_points, what);
+    s_.charge(count, sizeof(std::string), what);
     std::vector<std::string> strings;
     strings.reserve(std::size_t(count));
     for (std::int64_t i = 0; i < count; ++i) {
@@ -279,6 +281,7 @@ class LegacyReader {
     if (components < 1 || components > 1024) s_.fail("unreasonable component count");
     field.components = int(components);
     s_.require_fits(tuples, components, max_mesh_indices, "field values");
+    s_.charge(tuples * components, mesh_bytes_per_value, "field values");
     const std::string what = "field array " + quoted(field.name);
     if (type.kind == Kind::text) {
       field.strings = read_strings(tuples * components, what);
@@ -294,6 +297,7 @@ class LegacyReader {
     const std::int64_t n = count_token(tokens, 1, "number of points");
     const ValueKind type = type_token(tokens, 2);
     s_.require_fits(n, binary_ ? 3 * std::max(type.size, 1) : 3, max_mesh_points, "points");
+    s_.charge(n, mesh_bytes_per_point, "points");
     const std::vector<double> xyz =
         read_values(type, 3 * n, 3 * max_mesh_points, "point coordinates");
     data_.points.resize(std::size_t(n));
@@ -318,6 +322,8 @@ class LegacyReader {
   void read_offsets_layout(std::int64_t offset_count, std::int64_t size, Cells& cells,
                            const std::string& what) {
     s_.require_fits(offset_count, 1, max_mesh_faces + 1, what + " offsets");
+    s_.charge(offset_count, mesh_bytes_per_cell, what + " offsets");
+    s_.charge(size, mesh_bytes_per_index, what + " connectivity entries");
     auto offset_line = header_line();
     if (!same_keyword(offset_line[0], "OFFSETS")) s_.fail("expected OFFSETS after " + what);
     std::vector<std::int64_t> offsets =
@@ -341,6 +347,8 @@ class LegacyReader {
   void read_counts_layout(std::int64_t n, std::int64_t size, Cells& cells,
                           const std::string& what) {
     s_.require_fits(n, binary_ ? 4 : 1, max_mesh_faces, what);
+    s_.charge(n, mesh_bytes_per_cell, what);
+    s_.charge(size, mesh_bytes_per_index, what + " size entries");
     const std::vector<std::int64_t> values = read_indices({Kind::signed_integer, 4}, size, what);
     cells.offsets.reserve(std::size_t(n + 1));
     cells.connectivity.reserve(values.size() - std::min(values.size(), std::size_t(n)));
@@ -424,6 +432,7 @@ class LegacyReader {
     const std::string what = "array " + quoted(name);
     s_.require_fits(n, binary_ ? components * std::max(type.size, 1) : components,
                     max_mesh_indices / components, what);
+    s_.charge(n * components, mesh_bytes_per_value, what + " values");
     attributes_->push_back({std::move(name), components, ValueType::float64,
                             read_values(type, n * components, max_mesh_indices, what)});
     skip_optional_metadata();
@@ -587,8 +596,9 @@ class LegacyWriter {
 
 }  // namespace
 
-PolyData read_vtk_legacy(std::string_view bytes, const std::string& source) {
-  return LegacyReader(bytes, source).read();
+PolyData read_vtk_legacy(std::string_view bytes, const std::string& source,
+                         MemoryBudget& budget) {
+  return LegacyReader(bytes, source, budget).read();
 }
 
 void write_vtk_legacy(const PolyData& data, std::ostream& out, Encoding encoding) {

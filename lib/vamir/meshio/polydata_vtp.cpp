@@ -31,16 +31,6 @@ const Element* first_child(const Element& e, std::string_view name) {
   return nullptr;
 }
 
-// The element's own text (its pieces between child elements joined by a blank).
-std::string text_of(const Element& e) {
-  std::string text;
-  for (const std::string_view piece : e.text) {
-    text += piece;
-    text += ' ';
-  }
-  return text;
-}
-
 // Data arrays.
 
 // A DataArray type; `scalar` is empty for String arrays.
@@ -70,7 +60,8 @@ constexpr std::int64_t max_inflation = 1032;
 
 class VtpReader {
  public:
-  VtpReader(std::string_view bytes, const std::string& source) : s_(bytes, source) {}
+  VtpReader(std::string_view bytes, const std::string& source, MemoryBudget& budget)
+      : s_(bytes, source, &budget), budget_(budget) {}
 
   PolyData read() {
     root_ = parse_xml(s_.bytes(), s_.source());
@@ -161,6 +152,8 @@ class VtpReader {
     const std::int64_t lines = count(piece, "NumberOfLines", max_mesh_faces);
     const std::int64_t strips = count(piece, "NumberOfStrips", max_mesh_faces);
     const std::int64_t polys = count(piece, "NumberOfPolys", max_mesh_faces);
+    s_.charge(points, mesh_bytes_per_point, "points");
+    s_.charge(verts + lines + strips + polys, mesh_bytes_per_cell, "cells");
     if (points > 0) {
       const Element* p = first_child(piece, "Points");
       const Element* array = p ? first_child(*p, "DataArray") : nullptr;
@@ -199,6 +192,7 @@ class VtpReader {
       cells.offsets.push_back(std::int64_t(end));
     }
     ends = {};
+    s_.charge(cells.offsets.back(), mesh_bytes_per_index, std::string(kind) + " vertex references");
     const std::vector<double> ids =
         numbers(*connectivity_element, cells.offsets.back(), std::string(kind) + " connectivity");
     cells.connectivity.reserve(ids.size());
@@ -222,6 +216,7 @@ class VtpReader {
       if (!name) fail(a, "a data array without a Name");
       if (!value_type(a).scalar) continue;
       const int n = components(a);
+      s_.charge(tuples * n, mesh_bytes_per_value, "values of array " + quoted(*name));
       out.push_back(
           {*name, n, ValueType::float64, numbers(a, tuples * n, "array " + quoted(*name))});
     }
@@ -343,6 +338,7 @@ class VtpReader {
     if (!compressed_) {
       const std::uint64_t size = word();
       check_declared_size(a, size, expected, source.remaining_bound(), what);
+      charge_bytes(size, "decoding", what);
       out.resize(std::size_t(size));
       source.read(reinterpret_cast<std::uint8_t*>(out.data()), out.size(), what);
       return out;
@@ -368,6 +364,7 @@ class VtpReader {
     if (size > std::uint64_t(max_inflation) * compressed_total + 64)
       fail(a, what + ": declared size " + std::to_string(size) + " is not what zlib can produce");
     check_declared_size(a, size, expected, std::uint64_t(-1), what);
+    charge_bytes(size, "decompressing", what);
     out.resize(std::size_t(size));
     std::string block;
     std::size_t at = 0;
@@ -385,6 +382,28 @@ class VtpReader {
       at += want;
     }
     return out;
+  }
+
+  // The bytes of a binary array, as its header or its zlib blocks' header declares them.
+  void charge_bytes(std::uint64_t size, std::string_view verb, const std::string& what) {
+    budget_.charge(std::int64_t(std::min<std::uint64_t>(size, std::uint64_t(1) << 62)), s_.source(),
+                   std::string(verb) + " " + std::to_string(size) + " bytes of " + what);
+  }
+
+  // The element's own text (its pieces between child elements joined by a blank): a copy, of
+  // ascii values or of base64 data, charged as such.
+  std::string text_of(const Element& e) {
+    std::size_t size = 0;
+    for (const std::string_view piece : e.text) size += piece.size() + 1;
+    budget_.charge(std::int64_t(size), s_.source(),
+                   "the " + std::to_string(size) + " characters of <" + std::string(e.name) + ">");
+    std::string text;
+    text.reserve(size);
+    for (const std::string_view piece : e.text) {
+      text += piece;
+      text += ' ';
+    }
+    return text;
   }
 
   void check_declared_size(const Element& a, std::uint64_t size,
@@ -446,6 +465,7 @@ class VtpReader {
   }
 
   Scanner s_;
+  MemoryBudget& budget_;
   Element root_;
   std::optional<std::string> appended_encoding_;
   std::string_view appended_;
@@ -665,8 +685,8 @@ class VtpWriter {
 
 }  // namespace
 
-PolyData read_vtp(std::string_view bytes, const std::string& source) {
-  return VtpReader(bytes, source).read();
+PolyData read_vtp(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
+  return VtpReader(bytes, source, budget).read();
 }
 
 void write_vtp(const PolyData& data, std::ostream& out, Encoding encoding,

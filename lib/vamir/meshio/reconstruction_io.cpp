@@ -28,20 +28,24 @@ using detail::PolyData;
 constexpr std::string_view front_name = "front_material";
 constexpr std::string_view back_name = "back_material";
 
-PolyData parse(MeshFormat format, const std::string& bytes, const std::string& path) {
+// The file's polydata, its size and every size it declares charged to one budget; only the
+// limit applies (no cost per grid cell is charged for a mesh).
+PolyData parse(MeshFormat format, const std::string& path, const MemoryLimit& memory) {
+  MemoryBudget budget({.bytes = memory.bytes});
+  const std::string bytes = read_regular_file(path, budget);
   switch (format) {
     case MeshFormat::vtk:
-      return detail::read_vtk_legacy(bytes, path);
+      return detail::read_vtk_legacy(bytes, path, budget);
     case MeshFormat::vtp:
-      return detail::read_vtp(bytes, path);
+      return detail::read_vtp(bytes, path, budget);
     case MeshFormat::ply:
-      return detail::read_ply(bytes, path);
+      return detail::read_ply(bytes, path, budget);
     case MeshFormat::obj:
-      return detail::read_obj(bytes, path);
+      return detail::read_obj(bytes, path, budget);
     case MeshFormat::off:
-      return detail::read_off(bytes, path);
+      return detail::read_off(bytes, path, budget);
     case MeshFormat::stl:
-      return detail::read_stl(bytes, path);
+      return detail::read_stl(bytes, path, budget);
   }
   return {};
 }
@@ -459,29 +463,28 @@ void write_surface(const TriangleSurface& surface, const std::string& path, Enco
   });
 }
 
-ReconstructionFile read_reconstruction_file(const std::string& path) {
+ReconstructionFile read_reconstruction_file(const std::string& path, const MemoryLimit& memory) {
   const MeshFormat format = mesh_format_from_path(path);
   if (format == MeshFormat::off || format == MeshFormat::stl)
     throw UsageError(
         path + ": OFF and STL files hold no materials; read them as regions (score --region)");
-  const std::string bytes = read_regular_file(path);
-  PolyData data = parse(format, bytes, path);
+  PolyData data = parse(format, path, memory);
   return ReconstructionBuilder(data, path).build();
 }
 
-Reconstruction read_reconstruction(const std::string& path) {
-  return read_reconstruction_file(path).reconstruction;
+Reconstruction read_reconstruction(const std::string& path, const MemoryLimit& memory) {
+  return read_reconstruction_file(path, memory).reconstruction;
 }
 
-Reconstruction read_region(const std::string& path, MaterialId material, int dimension) {
+Reconstruction read_region(const std::string& path, MaterialId material, int dimension,
+                           const MemoryLimit& memory) {
   const MeshFormat format = mesh_format_from_path(path);
   if (dimension != 2 && dimension != 3)
     throw UsageError("a region's dimension must be 2 or 3, not " + std::to_string(dimension));
   if (material < 0 || material >= max_materials)
     throw UsageError("a region's material must be in [0, " + std::to_string(max_materials) +
                      "), not " + std::to_string(material));
-  const std::string bytes = read_regular_file(path);
-  const PolyData data = parse(format, bytes, path);
+  const PolyData data = parse(format, path, memory);
   return RegionBuilder(data, material, dimension, path).build();
 }
 

@@ -23,12 +23,15 @@
 // arrays. In VTK and PLY text a number that runs into the end of the file is refused, since a
 // cut may have shortened it; OBJ and OFF need no final line break (their counts catch cuts).
 // Every reader refuses paths that are not regular files (directories, FIFOs, devices) before
-// opening them (regular_file.h).
+// opening them (regular_file.h), and a file whose size or declared sizes (point, cell and value
+// counts; in .vtp each binary array's decoded or zlib-decompressed size) bring the estimated
+// peak memory of reading it above its memory limit (budget.h), before allocating them.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/reconstruction.h"
 
 namespace vamir::inline meshio {
@@ -111,11 +114,13 @@ struct ReconstructionFile {
 /// count; a vertex index out of range; a polygon that is not a triangle (3D) or a line that is
 /// not a segment (2D), or cells of the other dimension; a 2D point off z = 0; a non-finite
 /// coordinate; a material value that is not an integer in [-1, max_materials), or that has no
-/// name when names are given; a dimension that is not 2 or 3.
-ReconstructionFile read_reconstruction_file(const std::string& path);
+/// name when names are given; a dimension that is not 2 or 3; or, naming the estimate, the limit
+/// and --max-memory, when the declared sizes exceed `memory.bytes` (0: default_memory_limit()).
+ReconstructionFile read_reconstruction_file(const std::string& path,
+                                            const MemoryLimit& memory = {});
 
-/// read_reconstruction_file(path).reconstruction.
-Reconstruction read_reconstruction(const std::string& path);
+/// read_reconstruction_file(path, memory).reconstruction.
+Reconstruction read_reconstruction(const std::string& path, const MemoryLimit& memory = {});
 
 /// Reads a closed, outward-oriented surface of one material: OBJ, OFF, STL (ascii or binary),
 /// PLY, or VTK polydata (.vtk/.vtp; any material arrays are ignored). Several components are
@@ -128,8 +133,10 @@ Reconstruction read_reconstruction(const std::string& path);
 /// not in [0, max_materials).
 /// \throw InputError naming the file and the problem when it is unreadable, truncated or
 /// malformed, has an index out of range, a polygon of fewer than 3 points, a non-finite
-/// coordinate, or no faces of the requested dimension.
-Reconstruction read_region(const std::string& path, MaterialId material, int dimension);
+/// coordinate, or no faces of the requested dimension; as read_reconstruction_file when the
+/// declared sizes exceed `memory`.
+Reconstruction read_region(const std::string& path, MaterialId material, int dimension,
+                           const MemoryLimit& memory = {});
 
 /// The union of `parts` (e.g. one read_region per material): points and faces concatenated in
 /// order, vertex indices shifted; no vertices are welded across parts. Names are merged by index

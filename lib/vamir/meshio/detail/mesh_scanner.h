@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vamir/budget.h"
+
 namespace vamir::inline meshio::detail {
 
 class Scanner {
@@ -17,7 +19,9 @@ class Scanner {
   /// Where error messages point: at the line (text) or at the byte offset (binary).
   enum class Locate { line, byte };
 
-  Scanner(std::string_view bytes, const std::string& source) : bytes_(bytes), source_(source) {}
+  /// `budget`: what charge() charges; none for a scanner over text already charged.
+  Scanner(std::string_view bytes, const std::string& source, MemoryBudget* budget = nullptr)
+      : bytes_(bytes), source_(source), budget_(budget) {}
 
   const std::string& source() const { return source_; }
   std::string_view bytes() const { return bytes_; }
@@ -66,6 +70,16 @@ class Scanner {
   void require_fits(std::int64_t count, std::int64_t bytes_each, std::int64_t limit,
                     std::string_view what) const;
 
+  /// Charges `count` declared items holding `bytes_each` bytes each to the budget, after
+  /// require_fits (a count the file cannot hold is reported as such, not as a memory excess).
+  /// \throw InputError "<source>: declaring <count> <what> brings the estimated peak memory to
+  /// X, above the limit of Y (--max-memory)".
+  void charge(std::int64_t count, std::int64_t bytes_each, std::string_view what) const;
+  /// Charges items of formats that declare no counts (OBJ, ASCII STL) as they are read: every
+  /// growth_chunk-th item charges the chunk, so the estimate runs at most a chunk behind.
+  void charge_growth(std::size_t items, std::int64_t bytes_each, std::string_view what) const;
+  static constexpr std::size_t growth_chunk = 1 << 16;
+
   [[noreturn]] void fail_truncated() const;
 
   /// \throw InputError "<source>: line <n>: <message>" (or "at byte <n>" in binary parts).
@@ -74,6 +88,7 @@ class Scanner {
  private:
   std::string_view bytes_;
   const std::string& source_;
+  MemoryBudget* budget_;
   std::size_t position_ = 0;
   Locate locate_ = Locate::line;
 };

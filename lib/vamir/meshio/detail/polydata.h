@@ -2,7 +2,8 @@
 // The common form every mesh file format is parsed into and written from (internal to the I/O
 // library): points, VTK's four cell lists and named arrays, before any reconstruction or region
 // rule is applied (reconstruction_io.cpp applies those). Readers check syntax and declared
-// sizes; lengths and index ranges are checked once, in reconstruction_io.cpp.
+// sizes and charge them to the memory budget before allocating; lengths and index ranges are
+// checked once, in reconstruction_io.cpp.
 #include <cstdint>
 #include <optional>
 #include <ostream>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vamir/budget.h"
 #include "vamir/meshio/reconstruction_io.h"
 #include "vamir/vec.h"
 
@@ -41,6 +43,19 @@ struct Cells {
   }
 };
 
+/// Bytes reading holds per item a file declares, charged to the budget before the item is
+/// allocated (docs/ARCHITECTURE.md, "The budget"); transient copies are counted as if they were
+/// all held at once, so the estimate stays above the peak. A point: its Vec3, its decoded
+/// coordinates and the reconstruction's copy, or a region's welded copy and hash entry.
+inline constexpr std::int64_t mesh_bytes_per_point = 120;
+/// A cell: its offset and decoded offset, the reconstruction's face, its two material values
+/// (decoded, then as the front and back of the face) and a region's triangle.
+inline constexpr std::int64_t mesh_bytes_per_cell = 80;
+/// A vertex reference of a cell: its connectivity entry and its decoded value.
+inline constexpr std::int64_t mesh_bytes_per_index = 16;
+/// A value of a point, cell or field array: the decoded double and the file's copy of it.
+inline constexpr std::int64_t mesh_bytes_per_value = 16;
+
 struct PolyData {
   std::vector<Vec3> points;
   Cells verts, lines, polys, strips;
@@ -59,23 +74,26 @@ struct PolyData {
   }
 };
 
-PolyData read_vtk_legacy(std::string_view bytes, const std::string& source);
+// Each reader charges `budget` with what it declares (the mesh_bytes_per_* above, and in .vtp the
+// decoded size of every binary array, from its header or its zlib blocks' header) before it
+// allocates, and throws InputError as MemoryBudget::charge when the estimate exceeds the limit.
+PolyData read_vtk_legacy(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 /// Legacy file version 4.2 (readable by every VTK since 2000 and by VTK 9's 5.x readers).
 void write_vtk_legacy(const PolyData& data, std::ostream& out, Encoding encoding);
 
-PolyData read_vtp(std::string_view bytes, const std::string& source);
+PolyData read_vtp(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 /// Version 1.0, little-endian, UInt64 headers; binary is raw appended data.
 void write_vtp(const PolyData& data, std::ostream& out, Encoding encoding, Compression compression);
 
-PolyData read_ply(std::string_view bytes, const std::string& source);
+PolyData read_ply(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 void write_ply(const PolyData& data, std::ostream& out, Encoding encoding);
 
 /// OBJ groups named `front_<id>_back_<id>` become the cell arrays front_material and
 /// back_material when every face and line lies in such a group.
-PolyData read_obj(std::string_view bytes, const std::string& source);
+PolyData read_obj(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 void write_obj(const PolyData& data, std::ostream& out);
 
-PolyData read_off(std::string_view bytes, const std::string& source);
-PolyData read_stl(std::string_view bytes, const std::string& source);
+PolyData read_off(std::string_view bytes, const std::string& source, MemoryBudget& budget);
+PolyData read_stl(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 
 }  // namespace vamir::meshio::detail
