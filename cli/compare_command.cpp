@@ -144,7 +144,8 @@ void run_compare(CompareArguments& args, const CLI::App& cmd) {
   estimate.memory = args.input_options.memory;
   check_reconstruct_memory(problem, estimate);
   std::optional<TruthSurface> truth;
-  if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs, args.input_options.memory);
+  if (!args.truth.specs.empty())
+    truth = read_truth(problem, args.truth.specs, args.input_options.memory);
   if (!args.render.empty() && problem.grid.dimension != 2)
     throw UsageError("--render draws 2D problems only; " + args.input + " is 3D.");
 

@@ -54,13 +54,14 @@ std::string case_list() {
 Problem surface_case(const GenerateArguments& args, const CLI::App& cmd) {
   std::vector<NamedSurface> surfaces;
   for (const std::string& path : args.surfaces)
-    surfaces.push_back(
-        {std::filesystem::path(path).stem().string(), path, read_region(path, 0, 3, args.options.memory)});
+    surfaces.push_back({std::filesystem::path(path).stem().string(), path,
+                        read_region(path, 0, 3, args.options.memory)});
   if (!args.grid.empty()) {
     if (cmd.count("--res") > 0 || cmd.count("--padding") > 0)
       throw UsageError("--grid takes the whole grid from " + args.grid +
                        "; give it without --res and --padding");
-    return surface_fractions(surfaces, read_problem(args.grid, {.memory = args.options.memory}).grid);
+    return surface_fractions(surfaces,
+                             read_problem(args.grid, {.memory = args.options.memory}).grid);
   }
   SurfaceGridOptions grid;
   if (args.options.resolution > 0) grid.resolution = args.options.resolution;

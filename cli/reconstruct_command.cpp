@@ -100,7 +100,8 @@ std::string reconstruct_one(const ReconstructArguments& args, const CLI::App& cm
                      " is 2D");
   check_result_path(args.output, args.result_file, &problem);
   std::optional<TruthSurface> truth;
-  if (!args.truth.specs.empty()) truth = read_truth(problem, args.truth.specs, args.input_options.memory);
+  if (!args.truth.specs.empty())
+    truth = read_truth(problem, args.truth.specs, args.input_options.memory);
 
   const ReconstructResult result = reconstruct(problem, options);
   progress.finish();

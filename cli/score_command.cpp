@@ -88,10 +88,9 @@ void run_score(const ScoreArguments& args) {
   if (args.mesh.empty() == args.regions.empty())
     throw UsageError("score needs either a MESH file or --region MATERIAL=FILE options (not both)");
   const Problem problem = read_problem(args.fractions, args.input);
-  const Reconstruction reconstruction = args.mesh.empty()
-                                            ? regions_reconstruction(problem, args.regions,
-                                                                     args.input.memory)
-                                            : read_reconstruction(args.mesh, args.input.memory);
+  const Reconstruction reconstruction =
+      args.mesh.empty() ? regions_reconstruction(problem, args.regions, args.input.memory)
+                        : read_reconstruction(args.mesh, args.input.memory);
   if (!args.mesh.empty()) check_mesh_fits(problem, reconstruction, args);
   const Score s = score(problem, reconstruction);
   std::optional<InterfaceDistance> distance;

@@ -68,6 +68,8 @@ add_test(NAME cli_interrupt_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 set_tests_properties(cli_interrupt_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_hygiene_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_hygiene_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_hygiene_test PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_mesh_budget_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_mesh_budget_test.py $<TARGET_FILE:vamir>)
+set_tests_properties(cli_mesh_budget_test PROPERTIES LABELS e2e TIMEOUT 600)
 add_test(NAME cli_outputs_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs_test.py $<TARGET_FILE:vamir>)
 set_tests_properties(cli_outputs_test PROPERTIES LABELS e2e TIMEOUT 900)
 

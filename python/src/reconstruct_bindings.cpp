@@ -45,8 +45,8 @@ struct RunArguments {
   }
   /// Throws, before the Seed, when the run's estimated peak (memory_estimate.h) exceeds memory.
   void check_memory(const Problem& problem) const {
-    check_reconstruct_memory(
-        problem, {.seed = seed_options(), .evolution = parameters(), .memory = memory});
+    check_reconstruct_memory(problem,
+                             {.seed = seed_options(), .evolution = parameters(), .memory = memory});
   }
 };
 
@@ -79,12 +79,11 @@ SeedObject make_seed(const Problem& problem, int D, std::uint64_t seed, int max_
   estimate.memory = memory_limit(max_memory);
   estimate.check_memory(problem);
   py::gil_scoped_release release;
-  object.seed =
-      vamir::seed(problem, {.subdivisions = D,
-                            .random_seed = seed,
-                            .max_sweeps = max_sweeps,
-                            .noise_floor = noise_floor,
-                            .bridge_islands = bridge_islands});
+  object.seed = vamir::seed(problem, {.subdivisions = D,
+                                      .random_seed = seed,
+                                      .max_sweeps = max_sweeps,
+                                      .noise_floor = noise_floor,
+                                      .bridge_islands = bridge_islands});
   return object;
 }
 
@@ -265,9 +264,8 @@ CLI's message naming the estimate and the limit) when the estimated peak exceeds
       "compare",
       [](std::shared_ptr<Problem> problem, std::optional<std::vector<std::string>> strategies,
          int D, std::uint64_t seed, std::optional<double> alpha, std::optional<double> beta,
-         std::optional<double> tau, std::optional<int> max_sweeps,
-         std::optional<double> tolerance, double noise_floor, bool bridge_islands,
-         std::optional<std::int64_t> max_memory) {
+         std::optional<double> tau, std::optional<int> max_sweeps, std::optional<double> tolerance,
+         double noise_floor, bool bridge_islands, std::optional<std::int64_t> max_memory) {
         return run_compare(std::move(problem), strategies.value_or(std::vector<std::string>{}),
                            {D, seed, alpha, beta, tau, tolerance, max_sweeps, noise_floor,
                             bridge_islands, memory_limit(max_memory)});
@@ -277,8 +275,8 @@ CLI's message naming the estimate and the limit) when the estimated peak exceeds
       py::arg("alpha") = py::none(), py::arg("beta") = py::none(), py::arg("tau") = py::none(),
       py::arg("max_sweeps") = py::none(), py::arg("tolerance") = py::none(),
       py::arg("noise_floor") = SeedOptions{}.noise_floor,
-      py::arg("bridge_islands") = SeedOptions{}.bridge_islands,
-      py::arg("max_memory") = py::none(), R"doc(
+      py::arg("bridge_islands") = SeedOptions{}.bridge_islands, py::arg("max_memory") = py::none(),
+      R"doc(
 Runs each strategy (None: all, in registration order) from one Seed and scores each output with
 the metric, as `vamir compare --json`: one dict per strategy with the score's keys, name,
 mean_normal_angle (radians), interface_mismatch, seconds, iterations, parameters, each

@@ -335,4 +335,4 @@ WriteOptions::Layout layout_from_name(std::string_view name) {
                    "'; known: array_per_material, multi_component");
 }
 
-}  // namespace vamir::io
+}  // namespace vamir::inline io

@@ -209,4 +209,4 @@ std::string format_real(double value) {
   return std::string(buffer, result.ptr);
 }
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

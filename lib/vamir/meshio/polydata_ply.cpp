@@ -283,13 +283,11 @@ class PlyReader {
     if (!kept) return;
     const std::int64_t scalars = std::count_if(e.properties.begin(), e.properties.end(),
                                                [](const Property& p) { return !p.list_count; });
-    const std::int64_t held = e.name == "vertex" ? mesh_bytes_per_point + (scalars - 3) *
-                                                                              mesh_bytes_per_value
-                              : e.name == "face"
-                                  ? mesh_bytes_per_cell + 3 * mesh_bytes_per_index +
-                                        scalars * mesh_bytes_per_value
-                                  : mesh_bytes_per_cell + 2 * mesh_bytes_per_index +
-                                        (scalars - 2) * mesh_bytes_per_value;
+    const std::int64_t held =
+        e.name == "vertex" ? mesh_bytes_per_point + (scalars - 3) * mesh_bytes_per_value
+        : e.name == "face"
+            ? mesh_bytes_per_cell + 3 * mesh_bytes_per_index + scalars * mesh_bytes_per_value
+            : mesh_bytes_per_cell + 2 * mesh_bytes_per_index + (scalars - 2) * mesh_bytes_per_value;
     s_.charge(e.count, held, "'" + e.name + "' elements");
   }
 
@@ -419,4 +417,4 @@ void write_ply(const PolyData& data, std::ostream& out, Encoding encoding) {
   PlyWriter(out, encoding).write(data);
 }
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

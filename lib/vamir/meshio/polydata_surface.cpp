@@ -337,8 +337,7 @@ PolyData read_ascii_stl(Scanner& s) {
       if (std::int64_t(data.points.size()) >= 3 * max_mesh_faces) s.fail("too many vertices");
       cell.push_back(std::int64_t(data.points.size()));
       data.points.push_back({s.real("x"), s.real("y"), s.real("z")});
-      s.charge_growth(data.points.size(), mesh_bytes_per_point + mesh_bytes_per_index,
-                      "vertices");
+      s.charge_growth(data.points.size(), mesh_bytes_per_point + mesh_bytes_per_index, "vertices");
       word = s.token();
     }
     if (!same_keyword(word, "endloop"))
@@ -384,4 +383,4 @@ PolyData read_stl(std::string_view bytes, const std::string& source, MemoryBudge
   return read_ascii_stl(s);
 }
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

@@ -596,8 +596,7 @@ class LegacyWriter {
 
 }  // namespace
 
-PolyData read_vtk_legacy(std::string_view bytes, const std::string& source,
-                         MemoryBudget& budget) {
+PolyData read_vtk_legacy(std::string_view bytes, const std::string& source, MemoryBudget& budget) {
   return LegacyReader(bytes, source, budget).read();
 }
 
@@ -605,4 +604,4 @@ void write_vtk_legacy(const PolyData& data, std::ostream& out, Encoding encoding
   LegacyWriter(out, encoding).write(data);
 }
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

@@ -13,11 +13,11 @@
 #include <stdexcept>
 
 #include "vamir/io/detail/base64.h"
+#include "vamir/io/detail/vtk_dataset.h"
+#include "vamir/io/detail/xml.h"
 #include "vamir/limits.h"
 #include "vamir/meshio/detail/mesh_scanner.h"
 #include "vamir/meshio/detail/polydata.h"
-#include "vamir/io/detail/vtk_dataset.h"
-#include "vamir/io/detail/xml.h"
 
 namespace vamir::inline meshio::detail {
 using namespace vamir::io::detail;  // the parsers of io/detail
@@ -694,4 +694,4 @@ void write_vtp(const PolyData& data, std::ostream& out, Encoding encoding,
   VtpWriter(out, encoding, compression).write(data);
 }
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

@@ -229,8 +229,8 @@ class ReconstructionBuilder {
       const double m = a->values[c];
       if (!(m >= outside_material && m < max_materials && m == std::floor(m)))
         fail("face " + std::to_string(c) + " has " + std::string(name) + " " +
-             detail::format_real(m) + ", not an integer in [-1, " +
-             std::to_string(max_materials) + ")");
+             detail::format_real(m) + ", not an integer in [-1, " + std::to_string(max_materials) +
+             ")");
       if (data_.material_names && m >= double(names))
         fail("face " + std::to_string(c) + " has " + std::string(name) + " " +
              std::to_string(int(m)) + ", but the file names only " + std::to_string(names) +
@@ -517,4 +517,4 @@ Reconstruction merge(std::vector<Reconstruction> parts) {
   return merged;
 }
 
-}  // namespace vamir::meshio
+}  // namespace vamir::inline meshio

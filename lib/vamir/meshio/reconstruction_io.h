@@ -144,4 +144,4 @@ Reconstruction read_region(const std::string& path, MaterialId material, int dim
 /// \throw UsageError when the parts differ in dimension or give different names to one id.
 Reconstruction merge(std::vector<Reconstruction> parts);
 
-}  // namespace vamir::meshio
+}  // namespace vamir::inline meshio

@@ -114,4 +114,4 @@ std::string decode_name(std::string_view encoded);
 /// Shortest decimal text that reads back to exactly `value` (std::to_chars).
 std::string format_real(double value);
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail

@@ -45,16 +45,17 @@ struct Cells {
 
 /// Bytes reading holds per item a file declares, charged to the budget before the item is
 /// allocated (docs/ARCHITECTURE.md, "The budget"); transient copies are counted as if they were
-/// all held at once, so the estimate stays above the peak. A point: its Vec3, its decoded
-/// coordinates and the reconstruction's copy, or a region's welded copy and hash entry.
+/// all held at once, so the estimate stays above the peak (measured on 2M triangles: 1.6 to 2.4
+/// times the peak, 2.8 times for a binary STL, whose three points per triangle are charged as if
+/// none were shared). A point: its Vec3, its decoded coordinates, and the reconstruction's copy
+/// or a region's welded copy and hash entry.
 inline constexpr std::int64_t mesh_bytes_per_point = 120;
-/// A cell: its offset and decoded offset, the reconstruction's face, its two material values
-/// (decoded, then as the front and back of the face) and a region's triangle.
-inline constexpr std::int64_t mesh_bytes_per_cell = 80;
+/// A cell: its offset and decoded offset, the reconstruction's face and a region's triangle.
+inline constexpr std::int64_t mesh_bytes_per_cell = 64;
 /// A vertex reference of a cell: its connectivity entry and its decoded value.
 inline constexpr std::int64_t mesh_bytes_per_index = 16;
-/// A value of a point, cell or field array: the decoded double and the file's copy of it.
-inline constexpr std::int64_t mesh_bytes_per_value = 16;
+/// A value of a point, cell or field array (the materials become the faces' front and back).
+inline constexpr std::int64_t mesh_bytes_per_value = 8;
 
 struct PolyData {
   std::vector<Vec3> points;
@@ -96,4 +97,4 @@ void write_obj(const PolyData& data, std::ostream& out);
 PolyData read_off(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 PolyData read_stl(std::string_view bytes, const std::string& source, MemoryBudget& budget);
 
-}  // namespace vamir::meshio::detail
+}  // namespace vamir::inline meshio::detail
