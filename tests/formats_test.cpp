@@ -424,6 +424,19 @@ TEST_F(Formats, VdbTruncatedOrCorruptFilesFailCleanly) {
   }
 }
 
+TEST_F(Formats, VdbTreesAreChargedToTheMemoryLimitBeforeTheyAreRead) {
+  write_vdb_fractions(generate_case("spheres", {16}), path("spheres.vdb"));
+  const std::int64_t size = std::int64_t(fs::file_size(path("spheres.vdb")));
+  const std::string file = path("spheres.vdb");
+  // Over 48 bytes of tree per byte of file: refused from the file's size alone.
+  const std::string line =
+      input_error(file, [&] { read_vdb_fractions(file, MemoryLimit{.bytes = 40 * size}); });
+  EXPECT_NE(line.find("reading its " + std::to_string(size) + " bytes into OpenVDB trees"),
+            std::string::npos)
+      << line;
+  EXPECT_NO_THROW(read_vdb_fractions(file, MemoryLimit{.bytes = 64 * size + (64 << 20)}));
+}
+
 TEST_F(Formats, VdbWriterRefusesRectilinearGrids) {
   Problem p = generate_case("junction", {4});
   p.grid.nodes[1][2] = 0.3;

@@ -99,10 +99,19 @@ void check_header(const std::string& bytes, const std::string& path) {
                      std::to_string(openvdb::OPENVDB_FILE_VERSION) + ")");
 }
 
-VdbContents read_contents(const std::string& path) {
-  std::string bytes = read_regular_file(path);
+/// The most memory OpenVDB's tree may take per byte of the file it is read from: an internal
+/// node of the default tree (Tree_float_5_4_3) takes 8 bytes of node table per child slot and is
+/// stored as its two masks (2 bits per slot) and its compressed tile values, about 32 bytes held
+/// per byte read; a leaf holds 512 values and is stored as its masks, a flag and its compressed
+/// values (a constant leaf of floats in about 170 bytes: 13 per byte). Half again for the margin.
+constexpr std::int64_t tree_bytes_per_file_byte = 48;
+
+VdbContents read_contents(const std::string& path, MemoryBudget& budget) {
+  std::string bytes = read_regular_file(path, budget);
   check_header(bytes, path);
   detail::check_vdb_structure(bytes, path);
+  budget.charge(saturating_product(std::int64_t(bytes.size()), tree_bytes_per_file_byte), path,
+                "reading its " + std::to_string(bytes.size()) + " bytes into OpenVDB trees");
   // OpenVDB reads past the end of a cut file into values it never checks (string lengths, block
   // sizes); a stream that throws at its end stops it at the first such read.
   std::istringstream in(std::move(bytes));
@@ -215,7 +224,7 @@ int dimension_of(const VdbContents& c, const openvdb::CoordBBox& box, const std:
 
 /// The grid of the domain's voxels, checked against limits.h before anything is allocated.
 Grid voxel_grid(const openvdb::CoordBBox& box, const AxisMap& map, int dimension,
-                std::int64_t materials, std::int64_t fields, const MemoryLimit& memory,
+                std::int64_t materials, std::int64_t fields, MemoryBudget& budget,
                 const std::string& path) {
   std::array<std::vector<double>, 3> nodes;
   std::int64_t cells = 1;
@@ -235,8 +244,7 @@ Grid voxel_grid(const openvdb::CoordBBox& box, const AxisMap& map, int dimension
                      std::to_string(max_materials) + " materials and " +
                      std::to_string(max_dense_values) + " values");
   // A sparse tree can declare a dense domain in a few bytes (one active tile covers 4096^3
-  // voxels): the dense problem it becomes is charged before it is allocated.
-  MemoryBudget budget(memory);
+  // voxels): the dense problem it becomes is charged, on top of the trees, before it is allocated.
   budget.charge_cells(cells, 8, path);
   budget.charge(saturating_product(cells, 16 * materials + 8 * fields), path,
                 std::to_string(materials) + " material and " + std::to_string(fields) +
@@ -303,7 +311,8 @@ openvdb::FloatGrid::Ptr new_grid(const std::string& name, const openvdb::math::T
 
 Problem read_vdb_fractions(const std::string& path, const MemoryLimit& memory) {
   initialize_openvdb();
-  const VdbContents contents = read_contents(path);
+  MemoryBudget budget(memory);
+  const VdbContents contents = read_contents(path, budget);
   check_same_transforms(contents, path);
   const AxisMap map = axis_map(contents.materials.front()->transform(),
                                contents.materials.front()->getName(), path);
@@ -312,7 +321,7 @@ Problem read_vdb_fractions(const std::string& path, const MemoryLimit& memory) {
 
   Problem p;
   p.grid = voxel_grid(box, map, dimension, std::int64_t(contents.materials.size()),
-                      std::int64_t(contents.fields.size()), memory, path);
+                      std::int64_t(contents.fields.size()), budget, path);
   p.materials = contents.material_names;
   const CellIndex cells = p.grid.cell_count();
   const auto voxel = [&](CellIndex c) {

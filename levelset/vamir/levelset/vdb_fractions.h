@@ -43,7 +43,8 @@ namespace vamir::levelset {
 /// translations, the domain exceeds limits.h (cells per axis, cells, materials, dense values),
 /// two grids give the same material, `vamir_dimension` is not 2 or 3 (or 2 with more than one
 /// layer of voxels), or the fractions break a rule (the message then names the cell).
-/// The dense problem of the domain is charged to `memory` (budget.h) before it is allocated.
+/// Charged to `memory` (budget.h) before they are allocated: the file, the OpenVDB trees it can
+/// hold (48 bytes per byte of file, an upper bound), and the dense problem of the domain.
 Problem read_vdb_fractions(const std::string& path, const MemoryLimit& memory = {});
 
 /// Writes `problem` as a .vdb file of FloatGrids through write_atomically (see above for the
