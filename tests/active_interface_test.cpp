@@ -291,6 +291,18 @@ TEST(ActiveInterface, FlatCellsGiveNoOverhangs) {
   EXPECT_EQ(s.open_edges, 0);
 }
 
+TEST(ActiveInterface, RegrowthSharesAreShares) {
+  const Case c = sampled_case(3, 4, 2, ball);
+  for (const double share : {-0.1, 1.5, std::nan("")}) {
+    ActiveInterfaceOptions options;
+    options.regrow_share_3d = share;
+    EXPECT_THROW(ActiveInterface a(c.problem, seed_mesh(c.seed), options), UsageError) << share;
+    options = {};
+    options.regrow_share_2d = share;
+    EXPECT_THROW(ActiveInterface a(c.problem, seed_mesh(c.seed), options), UsageError) << share;
+  }
+}
+
 TEST(ActiveInterface, SameResultForOneAndTwoThreads) {
   const Case c = sampled_case(3, 6, 2, ball);
   ActiveInterfaceOptions options;

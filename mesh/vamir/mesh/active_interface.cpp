@@ -49,6 +49,7 @@ void check_options(const Problem& problem, const Reconstruction& mesh,
   require(o.keep_material_above >= 0 && o.keep_material_above_2d >= 0,
           "the keep limits must be >= 0");
   require(o.regrow_share_2d >= 0 && o.regrow_share_2d <= 1, "regrow_share_2d must be in [0, 1]");
+  require(o.regrow_share_3d >= 0 && o.regrow_share_3d <= 1, "regrow_share_3d must be in [0, 1]");
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 // One update of control point p (section 5):
 //   F_int = d - p, d the mean of p's smoothing neighbours (interface_mesh.h: junction curves and
 //           domain-boundary lines smooth within themselves);
-//   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p (in 2D, or a cell around where A is
-//           held but reduced to a trace: regrow_share_2d), h_c its widths along the axes and *
+//   F_ext(A) = eps(c, A) (h_c * n_A), c the cell holding p (or a cell around where A is held
+//           but reduced to a trace: regrow_share_2d, _3d), h_c its widths along the axes and *
 //           the product per axis, eps the reconstructed minus the given fraction of A in c, n_A
 //           the mean of the unit normals of p's faces carrying A, each oriented into A, divided
 //           by its length (at least min_normal_length, below). The paper calls the force "the
@@ -63,7 +63,8 @@
 // 1-ring, its swept region and every face it reads stay within its block grown by one cell, and two
 // blocks of one colour, two cells apart, grown by one cell share no cell: concurrent updates touch
 // disjoint cells and vertices. Each vertex's random choices come from a counter-based stream keyed
-// by (seed, sweep, vertex).
+// by (seed, sweep, vertex). What the 3D regrowth reads of other vertices (the cells where a vertex
+// of each material lies) is recorded at the start of the sweep.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -145,13 +146,19 @@ struct ActiveInterfaceOptions {
   /// around, where F_ext reads other cells' errors: nothing then regrows it. So where one of
   /// the faces of p carrying A passes (at a quarter, half or three quarters of its length)
   /// through another cell c' whose volume of A is short of its fraction by more than this share
-  /// of it, F_ext(A) takes c''s error when that asks for more of A than eps(c, A) does. 2D only
-  /// (0: off). damBreak 96^2 at t = 0.6 s, slivers kept and materials above 2e-4 held: E
-  /// 0.0074%, largest cell error 0.76%; with this and every material held: 0.0050% and 0.20%
-  /// (letter-a 0.0032% -> 0.0024%). In 3D it made voronoi's junction cells worse (largest cell
-  /// error 4.1% -> 4.6-6.1%, shares 0.1 and 0.5; the face centre only) although it helped the
-  /// 3D damBreak (E 0.22% -> 0.15%).
+  /// of it, F_ext(A) takes c''s error when that asks for more of A than eps(c, A) does. 2D (0:
+  /// off; 3D: regrow_share_3d). damBreak 96^2 at t = 0.6 s, slivers kept and materials above
+  /// 2e-4 held: E 0.0074%, largest cell error 0.76%; with this and every material held: 0.0050%
+  /// and 0.20% (letter-a 0.0032% -> 0.0024%).
   double regrow_share_2d = 0.5;
+  /// The same in 3D (0: off), sampled at each face's centroid and at the three points half-way
+  /// between it and a corner, and only into a cell c' where no vertex of a face carrying A lay
+  /// at the start of the sweep (a vertex there is moved by c''s own error). Without that condition
+  /// the regrowth made voronoi's junction cells worse (E 0.0304% -> 0.0328%, largest cell error
+  /// 4.1% -> 4.2%, regrowing only into two-material cells; the loss sat in the three-material
+  /// cells next to them, 0.116 of the 0.132 added error sum) although it helped the 3D damBreak
+  /// more (`dambreak3d-N48-t0.6`, no noise floor: E 0.222% -> 0.166%).
+  double regrow_share_3d = 0;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
   /// but by no less than this: the mean is short at tips, creases and junctions, where the
   /// unnormalized mean weakened the volume force (four-phase damBreak 96^2 at t = 0.5 s: largest

@@ -39,8 +39,8 @@ Vec3 ActiveInterfaceState::internal_force(std::uint32_t v) const {
   return d * (1.0 / double(ring.size())) - mesh.points[v];
 }
 
-// F_ext(A) = eps(c, A) (mean unit normal into A, made unit) with each component scaled by c's width along
-// its axis, world units (see active_interface.h).
+// F_ext(A) = eps(c, A) (mean unit normal into A, made unit) with each component scaled by c's width
+// along its axis, world units (see active_interface.h).
 Vec3 ActiveInterfaceState::external_force(std::uint32_t v, MaterialId material, CellIndex c) const {
   Vec3 n;
   int count = 0;
@@ -66,25 +66,63 @@ Vec3 ActiveInterfaceState::external_force(std::uint32_t v, MaterialId material, 
 double ActiveInterfaceState::volume_force_error(std::uint32_t v, MaterialId material,
                                                 CellIndex c) const {
   double error = fraction_error(c, material);
-  const double share = options.regrow_share_2d;
-  if (grid.dimension == 3 || share <= 0) return error;
-  // The faces' centres lie within v's 1-ring, inside the block grown by one cell: no other
-  // block of the colour changes these cells' volumes (active_interface.h, "Parallel updates").
+  const bool three = grid.dimension == 3;
+  const double share = three ? options.regrow_share_3d : options.regrow_share_2d;
+  if (share <= 0) return error;
+  // The points sampled lie on v's faces, within v's 1-ring, inside the block grown by one cell:
+  // no other block of the colour changes these cells' volumes (active_interface.h, "Parallel
+  // updates").
+  const auto regrow_from = [&](const Vec3& point) {
+    const CellIndex holder = grid.index(cell_holding(point));
+    if (holder == c) return;
+    const double given = problem.fractions.of(holder, material);
+    if (given <= keep_limit() || (three && carried_in(holder, material))) return;
+    const double starving = fraction_error(holder, material);
+    if (starving < -share * given) error = std::min(error, starving);
+  };
   for (const std::uint32_t f : topology.vertex_faces[v]) {
     const Face& face = mesh.faces[f];
     if (face.front == face.back || (face.front != material && face.back != material)) continue;
     const Vec3& a = mesh.points[face.vertex[0]];
     const Vec3& b = mesh.points[face.vertex[1]];
-    for (const double t : {0.25, 0.5, 0.75}) {
-      const CellIndex holder = grid.index(cell_holding(a + (b - a) * t));
-      if (holder == c) continue;
-      const double given = problem.fractions.of(holder, material);
-      if (given <= keep_limit()) continue;
-      const double starving = fraction_error(holder, material);
-      if (starving < -share * given) error = std::min(error, starving);
+    if (!three) {
+      for (const double t : {0.25, 0.5, 0.75}) regrow_from(a + (b - a) * t);
+      continue;
     }
+    const Vec3& d = mesh.points[face.vertex[2]];
+    regrow_from((a + b + d) * (1.0 / 3));
+    regrow_from(a * 0.5 + (b + d) * 0.25);
+    regrow_from(b * 0.5 + (a + d) * 0.25);
+    regrow_from(d * 0.5 + (a + b) * 0.25);
   }
   return error;
+}
+
+bool ActiveInterfaceState::carried_in(CellIndex cell, MaterialId material) const {
+  return std::binary_search(carried.begin(), carried.end(), std::pair{cell, material});
+}
+
+void ActiveInterfaceState::record_carried() {
+  carried.clear();
+  if (grid.dimension != 3 || options.regrow_share_3d <= 0) return;
+  tbb::enumerable_thread_specific<std::vector<std::pair<CellIndex, MaterialId>>> found;
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(mesh.points.size())),
+                    [&](const auto& range) {
+                      auto& local = found.local();
+                      for (std::uint32_t v = range.begin(); v != range.end(); ++v) {
+                        const CellIndex cell = grid.index(cell_holding(mesh.points[v]));
+                        for (const std::uint32_t f : topology.vertex_faces[v]) {
+                          const Face& face = mesh.faces[f];
+                          if (face.front == face.back) continue;
+                          if (face.front >= 0) local.emplace_back(cell, face.front);
+                          if (face.back >= 0) local.emplace_back(cell, face.back);
+                        }
+                      }
+                    });
+  for (const auto& local : found) carried.insert(carried.end(), local.begin(), local.end());
+  // Sorted, the pairs no longer depend on how the vertices were shared among the threads.
+  tbb::parallel_sort(carried.begin(), carried.end());
+  carried.erase(std::unique(carried.begin(), carried.end()), carried.end());
 }
 
 // One update of control point v (section 5): a random material, F, p' = p + F.
@@ -123,6 +161,7 @@ SweepStatistics ActiveInterfaceState::sweep(double alpha, double beta) {
   update_topology();
   const Vec3 reach{max_step, max_step, grid.dimension == 3 ? max_step : 0};
   hash.build(mesh, reach, [](const Face& f) { return f.front >= 0 && f.back >= 0; });
+  record_carried();
 
   // Every vertex's block (of the cell holding it now), colour and random rank.
   const CellCoord cells = grid.cells();

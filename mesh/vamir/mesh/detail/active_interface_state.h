@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "vamir/fractions.h"
@@ -109,6 +110,9 @@ struct ActiveInterfaceState {
   double smallest_width = 1;  // the smallest cell width over all axes, world units
   int sweeps = 0;
   std::vector<char> dead_faces;  // during coarsening: faces a collapse removed
+  // (cell, material) where a vertex of a face carrying the material lies, sorted: taken at the
+  // start of each sweep, so that the regrowth reads the same for any thread count.
+  std::vector<std::pair<CellIndex, MaterialId>> carried;
 
   // --- Set-up, connectivity and volumes (active_interface_state.cpp) ---------------------------
 
@@ -203,9 +207,14 @@ struct ActiveInterfaceState {
   /// along its axis, world units (see active_interface.h).
   Vec3 external_force(std::uint32_t v, MaterialId material, CellIndex c) const;
   /// eps(c, A), or the error of a cell that a face of v carrying A passes through, where A is
-  /// held and short of its fraction by more than regrow_share_2d of it, when that is more
-  /// negative (ActiveInterfaceOptions::regrow_share_2d; 2D only).
+  /// held and short of its fraction by more than regrow_share_2d (3D: regrow_share_3d) of it
+  /// and, in 3D, no vertex of a face carrying A lies (carried_in), when that is more negative
+  /// (ActiveInterfaceOptions::regrow_share_2d, regrow_share_3d).
   double volume_force_error(std::uint32_t v, MaterialId material, CellIndex c) const;
+  /// Whether a vertex of a face carrying `material` lay in `cell` at the start of the sweep.
+  bool carried_in(CellIndex cell, MaterialId material) const;
+  /// Records `carried` at the start of a sweep (3D with regrow_share_3d > 0; else empty).
+  void record_carried();
   /// One update of control point v (section 5): a random material, F, p' = p + F. Returns
   /// whether v moved.
   bool update_vertex(std::uint32_t v, RandomStream& random, double alpha, double beta,
