@@ -110,6 +110,18 @@ TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
   EXPECT_LT(traces, films / 50) << traces << " of " << films << " films left as traces";
 }
 
+TEST(Corpus, TheThreeDimensionalDamBreakRegrowsItsTraces) {
+  // In 3D the smoothing moves the thin sheets of the smeared surface out of their cells, and a
+  // held trace whose faces' vertices lie in the cells around is regrown only by
+  // regrow_share_3d (E 0.222% and a largest cell error of 11.6% without it, no noise floor).
+  const Problem p = read_problem((corpus / "dambreak3d-N48-t0.6.vti").string());
+  const ReconstructResult r = reconstruct(p);
+  EXPECT_EQ(r.score.open_edges, 0);
+  EXPECT_LT(r.score.partition_defect, 1e-12);
+  EXPECT_LT(r.score.e_mixed, 2.1e-3);
+  EXPECT_LT(r.score.e_max, 0.105);
+}
+
 TEST(Corpus, TheFourPhaseDamBreakKeepsItsThinLayers) {
   const Problem p = read_problem((corpus / "dambreak4phase-N96-t0.5.vti").string());
   const ReconstructResult r = reconstruct(p);

@@ -158,7 +158,7 @@ struct ActiveInterfaceOptions {
   /// 4.1% -> 4.2%, regrowing only into two-material cells; the loss sat in the three-material
   /// cells next to them, 0.116 of the 0.132 added error sum) although it helped the 3D damBreak
   /// more (`dambreak3d-N48-t0.6`, no noise floor: E 0.222% -> 0.166%).
-  double regrow_share_3d = 0;
+  double regrow_share_3d = 0.5;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
   /// but by no less than this: the mean is short at tips, creases and junctions, where the
   /// unnormalized mean weakened the volume force (four-phase damBreak 96^2 at t = 0.5 s: largest
