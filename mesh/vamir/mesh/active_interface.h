@@ -157,7 +157,9 @@ struct ActiveInterfaceOptions {
   /// the regrowth made voronoi's junction cells worse (E 0.0304% -> 0.0328%, largest cell error
   /// 4.1% -> 4.2%, regrowing only into two-material cells; the loss sat in the three-material
   /// cells next to them, 0.116 of the 0.132 added error sum) although it helped the 3D damBreak
-  /// more (`dambreak3d-N48-t0.6`, no noise floor: E 0.222% -> 0.166%).
+  /// more (`dambreak3d-N48-t0.6`, no noise floor: E 0.222% -> 0.166%). With it: that file
+  /// 0.222% -> 0.206% (largest cell error 11.6% -> 9.9%), sphere-box 64^3 0.0181% -> 0.0099%,
+  /// swirler 64^3 0.021% -> 0.018% (9.4% -> 5.1%), voronoi 0.0304% -> 0.0302%.
   double regrow_share_3d = 0.5;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
   /// but by no less than this: the mean is short at tips, creases and junctions, where the
