@@ -1,6 +1,7 @@
 // The .vdb structure check (levelset/detail/vdb_structure.h): files OpenVDB writes, through
-// io::Stream (no grid offsets) and io::File (offsets, delayed-load tables), pass; each length
-// field that lies is refused, naming the part, before OpenVDB would allocate what it declares.
+// io::Stream (no grid offsets) and io::File (offsets, delayed-load tables), pass to their last
+// byte; each length field that lies is refused, naming the part, before OpenVDB would allocate
+// what it declares.
 #include "vamir/levelset/detail/vdb_structure.h"
 
 #include <gtest/gtest.h>
@@ -143,6 +144,10 @@ TEST(VdbStructure, ALyingCountIsRefused) {
 }
 
 TEST(VdbStructure, ACutFileIsRefused) {
+  // The walk reaches the last byte: the trees' leaf buffers are checked too.
+  for (const std::string& whole : {stream_written(), file_written()})
+    EXPECT_NE(refusal(whole.substr(0, whole.size() - 1)).find("past the end of the file"),
+              std::string::npos);
   const std::string bytes = stream_written();
   for (std::size_t size : {std::size_t(20), std::size_t(60), descriptor_name(bytes) + 2})
     EXPECT_NE(refusal(bytes.substr(0, size)).find("f.vdb: the VDB file is corrupt: "),

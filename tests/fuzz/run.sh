@@ -11,8 +11,7 @@
 #
 # Limits per input: -timeout (seconds, VAMIR_FUZZ_TIMEOUT, default 20: the inputs are a few KB,
 # so a reader that takes longer is stuck), -rss_limit_mb (VAMIR_FUZZ_RSS_MB, default 2048, also
-# the limit of a single allocation: more is a reader trusting a declared size; fractions_vdb:
-# the RSS limit only, see below). Runs under
+# the limit of a single allocation: more is a reader trusting a declared size). Runs under
 # `nice -n 10`.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -63,19 +62,9 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$findings" "$(dirname "$log")"
   echo "== $t: $seconds s (log: $log)"
   status=0
-  # OpenVDB sizes a voxel buffer by the compressed length it reads and then fills it from the
-  # file, so a corrupted length reserves address space the read never touches; as in a normal
-  # build, an impossible size is a std::bad_alloc (a refusal) and only the memory used (the RSS
-  # limit) is a finding. vamir's own readers keep the limit on any single allocation.
-  target_asan="$ASAN_OPTIONS"
-  malloc_limit=()
-  if [[ "$t" == fractions_vdb ]]; then
-    target_asan="$ASAN_OPTIONS:allocator_may_return_null=1"
-    malloc_limit=(-malloc_limit_mb=$((1 << 30)))
-  fi
-  ASAN_OPTIONS="$target_asan" nice -n 10 "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" \
-    -timeout="$timeout_s" -rss_limit_mb="$rss_mb" "${malloc_limit[@]}" -print_final_stats=1 \
-    -artifact_prefix="$findings/" "$work" "$here/corpus/$t" > "$log" 2>&1 || status=$?
+  nice -n 10 "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="$timeout_s" \
+    -rss_limit_mb="$rss_mb" -print_final_stats=1 -artifact_prefix="$findings/" \
+    "$work" "$here/corpus/$t" > "$log" 2>&1 || status=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   # libFuzzer's own clock; a run cut short by a finding ends earlier.
   took=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)

@@ -18,10 +18,9 @@
 //
 // Damage: a file cut anywhere fails with an InputError (the reader stops at the end of the data).
 // OpenVDB trusts the lengths it reads and allocates what they declare before reading, so the
-// lengths it reads before any voxel (header, metadata, grid descriptors, delayed-load tables,
-// transforms) are checked against the file first (detail/vdb_structure.h); a corrupted length
-// inside a grid's voxel data sizes a buffer that the read then fails to fill, which costs
-// address space, not memory.
+// whole file is walked in OpenVDB's layout first (detail/vdb_structure.h), every length checked
+// against the file's size; files whose grids hold other than plain values (bool, mask, point
+// grids) are refused there.
 //
 // Precision: vamir writes FloatGrids (float32, the type other tools expect of fog volumes), so
 // fractions read back rounded to float32 (a relative change of at most 2^-24 per value, after

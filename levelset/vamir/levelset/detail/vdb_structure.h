@@ -1,21 +1,21 @@
 #pragma once
-// The parts of a .vdb file that OpenVDB reads before any voxel, checked against the file's size
-// before OpenVDB reads them: OpenVDB allocates what a length field declares (a string of up to
-// 4 GiB, a delayed-load table of up to 2^32 entries) before it reads the bytes, so a corrupted
-// length would cost that much memory before the read fails.
+// A .vdb file's structure, checked against the file's size before OpenVDB reads it: OpenVDB
+// allocates what a length field declares (a string of up to 4 GiB, a delayed-load table of up to
+// 2^32 entries, a compressed block of up to 2^63 bytes) before it reads the bytes, so a corrupted
+// length would cost that much memory, or crash it, before the read fails.
 #include <string>
 #include <string_view>
 
 namespace vamir::levelset::detail {
 
-/// Walks the file header, the file's metadata, every grid descriptor and each grid's metadata and
-/// transform type (OpenVDB 10's layout, io/Archive.cc: format versions 211-224), and checks that
-/// every declared length lies within the file, that fixed-size metadata declare their own size
-/// and that a delayed-load table has no more entries than the file has bytes (every leaf it
-/// describes takes at least one). Grids after the first are reached only in files with grid
-/// offsets (written by io::File; io::Stream's files have none, and their first grid's voxels,
-/// whose length is not declared, come before the second descriptor). The voxels themselves are
-/// not checked: their buffers are read, not allocated, by the declared sizes.
+/// Walks the whole file as OpenVDB 10's io::Stream reads it (io/Archive.cc, GridDescriptor.cc,
+/// MetaMap.cc, tree/RootNode.h, InternalNode.h, LeafNode.h, io/Compression.h; format versions
+/// 222-224): header, file metadata, each grid's descriptor, metadata, transform, tree topology
+/// and leaf buffers. Every declared length must lie within the file, fixed-size metadata must
+/// declare their own size, a delayed-load table may have no more entries than the file has bytes
+/// (every leaf it describes takes at least one), and a raw block of values must be exactly the
+/// node's size (OpenVDB reads it into the node before comparing). Trees of plain values only
+/// (float, double, int32, int64, vec3s, vec3d, vec3i; Tree_*_5_4_3) and axis-aligned transforms.
 /// \pre `bytes` starts with a VDB header of a supported version (check_header).
 /// \throw InputError "PATH: the VDB file is corrupt: <part> declares N bytes, past the end of the
 ///        file (M bytes)" and the like.
