@@ -148,7 +148,10 @@ class Truth(TempDirTest):
                 self.path("plic.vtp"))
         self.assertEqual(r.returncode, 0, r.stderr)
         args = ["score", self.path("eight.vti"), self.path("plic.vtp"), "--truth"]
-        self.assertEqual(run(*args, "case:swirler").returncode, 2)
+        self.assertEqual(run(*args, "case:nonsense").returncode, 2)
+        self.assertEqual(run(*args, "case:voronoi:x").returncode, 2)
+        # Not the sites of seed 1 (two regions of other volumes): refused, naming the seed.
+        self.expect_input_error(run(*args, "case:voronoi"), "seed 1")
         self.assertEqual(run(*args, "nothing=" + mesh).returncode, 2)
         self.assertEqual(run(*args, "case:spheres", "--truth", mesh).returncode, 2)
         self.expect_input_error(run(*args, "eight=" + self.path("missing.off")), "missing.off")

@@ -220,7 +220,7 @@ TEST(CaseTruth, SpheresAreMatchedPairByPairWithinACell) {
   const Problem spheres = generate_case("spheres", {.resolution = 16});
   const Reconstruction mesh = reconstruct(spheres, plic()).reconstruction;
   const InterfaceDistance d =
-      interface_distance(spheres.grid, mesh, case_truth("spheres", spheres.grid));
+      interface_distance(spheres.grid, mesh, case_truth("spheres", spheres));
   std::size_t matched = 0;
   for (const PairDistance& p : d.pairs) {
     if (!p.matched) continue;
@@ -232,20 +232,20 @@ TEST(CaseTruth, SpheresAreMatchedPairByPairWithinACell) {
 
 TEST(CaseTruth, HeightfieldTerrainAndLetterAreTheirOwnZeroDistance) {
   const Problem terrain = generate_case("heightfield", {.resolution = 12});
-  const TruthSurface t = case_truth("heightfield", terrain.grid);
+  const TruthSurface t = case_truth("heightfield", terrain);
   EXPECT_EQ(t.mesh.faces.size(), 2u * 12 * 12);
   EXPECT_LT(interface_distance(terrain.grid, t.mesh, t).all.two_sided.max, 1e-15);
   const Problem letter = generate_case("letter-a", {.resolution = 20});
-  const TruthSurface glyph = case_truth("letter-a", letter.grid);
+  const TruthSurface glyph = case_truth("letter-a", letter);
   EXPECT_EQ(glyph.dimension, 2);
   EXPECT_LT(interface_distance(letter.grid, glyph.mesh, glyph).all.two_sided.max, 1e-15);
 }
 
-TEST(CaseTruth, RefusesCasesWithoutAClosedFormAndTheWrongDimension) {
-  const Grid cube = unit_cube(4);
-  EXPECT_THROW(case_truth("swirler", cube), UsageError);
+TEST(CaseTruth, RefusesUnknownCasesAndTheWrongDimension) {
+  const Problem cube = generate_case("bubble", {.resolution = 4});
   EXPECT_THROW(case_truth("nonsense", cube), UsageError);
   EXPECT_THROW(case_truth("letter-a", cube), UsageError);
+  EXPECT_THROW(case_truth("junction", cube), UsageError);
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ def test_same_figures_as_the_cli(cli, spheres_plic, tmp_path):
 
 def test_refusals_are_value_errors(spheres_plic):
     problem, mesh = spheres_plic
-    with pytest.raises(ValueError, match="no closed-form truth"):
-        vamir.truth_distance(problem, mesh, ["case:swirler"])
+    with pytest.raises(ValueError, match="no case `nonsense`"):
+        vamir.truth_distance(problem, mesh, ["case:nonsense"])
     with pytest.raises(ValueError, match="no material"):
         vamir.truth_distance(problem, mesh, ["nothing=x.off"])

@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 """The distance to the truth for the README: every strategy on an icosphere of 20480 triangles at
-48^3, the bundled meshes (data/meshes: cow, genus 0; eight, genus 2) at 32^3 and 64^3, and the
-cases `spheres` (64^3), `bubble` (32^3) and `letter-a` (20^2) against their exact models. Runs `vamir generate mesh`, `vamir compare
---truth ... --json` and, for the stability check, `vamir score --samples-per-cell` at twice the
-default density on the icosphere's explicit and PLIC meshes; then prints the tables.
+48^3, the bundled meshes (data/meshes: cow, genus 0; eight, genus 2) at 32^3 and 64^3, and every
+generated case at its default size (CASES, as in the README's comparison table) against its
+model (`--truth case:NAME`). Runs `vamir generate`, `vamir compare --truth ... --json` and, for
+the stability check, `vamir score --samples-per-cell` at twice the default density on the
+icosphere's explicit and PLIC meshes; then prints the tables.
 
-    tests/bench/truth_table.py build/cli/vamir OUTDIR     # run what is missing, then print
-    tests/bench/truth_table.py --tables OUTDIR            # print from OUTDIR/*.json
+    tests/bench/truth_table.py build/cli/vamir OUTDIR [NAME,...]  # run what is missing, print
+    tests/bench/truth_table.py --tables OUTDIR                    # print from OUTDIR/*.json
+
+NAME,... limits the run to those row groups (icosphere, cow, eight or a case's name).
 
 The level set runs alone with --max-sweeps LEVELSET_STEPS (its default is 400 steps; the table
 says so), every other strategy with its defaults. A result whose JSON exists is not run again."""
@@ -22,6 +25,9 @@ ORDER = ["explicit", "levelset", "plic", "isosurface", "isosurface-iterated", "d
 FAST = [s for s in ORDER if s != "levelset"]
 LEVELSET_STEPS = 20
 DEFAULT_DENSITY = 8
+# Every case of `vamir generate` at its default size: (name, resolution, dimension).
+CASES = [("spheres", 64, 3), ("sphere-box", 64, 3), ("swirler", 64, 3), ("voronoi", 32, 3),
+         ("bubble", 64, 3), ("heightfield", 258, 3), ("junction", 20, 2), ("letter-a", 20, 2)]
 
 
 def icosphere(path, levels=5):
@@ -70,19 +76,18 @@ def inputs(outdir):
     for res in (32, 64):
         for mesh in ("cow", "eight"):
             rows.append((mesh, res, os.path.abspath(os.path.join(MESHES, mesh + ".off"))))
-    rows.append(("spheres", 64, "case:spheres"))
-    rows.append(("bubble", 32, "case:bubble"))
-    rows.append(("letter-a", 20, "case:letter-a"))
+    rows += [(name, res, "case:" + name) for name, res, _ in CASES]
     return rows
 
 
-def run(vamir, outdir):
+def run(vamir, outdir, only=None):
     os.makedirs(outdir, exist_ok=True)
-    groups = inputs(outdir)
+    groups = [g for g in inputs(outdir) if only is None or g[0] in only]
     for levelset in (False, True):
         for name, res, truth in groups:
             stem = os.path.join(outdir, "%s-%d" % (name, res))
-            fractions = stem + ".vti"
+            # The heightfield's z layers are not uniform: a rectilinear grid file.
+            fractions = stem + (".vtr" if name == "heightfield" else ".vti")
             if not os.path.exists(fractions):
                 generate = ([vamir, "generate", name, "--res", str(res)] if truth.startswith("case:")
                             else [vamir, "generate", "mesh", "--from", truth, "--res", str(res)])
@@ -93,7 +98,7 @@ def run(vamir, outdir):
                          stem + "-levelset.json")
             else:
                 run_json(compare + ["--strategies", ",".join(FAST)], stem + ".json")
-        if not levelset:
+        if not levelset and groups and groups[0][0] == "icosphere":
             stability(vamir, outdir, groups[0])
 
 
@@ -122,6 +127,10 @@ def load_rows(outdir, name, res):
     return rows
 
 
+def dimension(name):
+    return next((d for n, _, d in CASES if n == name), 3)
+
+
 def print_tables(outdir):
     print("| input | strategy | E | mean | p95 | max (two-sided Hausdorff) | mean, model units | seconds |")
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |")
@@ -130,7 +139,7 @@ def print_tables(outdir):
             d = r["truth"]["all"]["two_sided"]
             label = r["name"] + (" (%d steps)" % LEVELSET_STEPS if r["name"] == "levelset" else "")
             print("| %s %d^%d | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
-                name, res, 2 if name == "letter-a" else 3, label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
+                name, res, dimension(name), label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
                 d["max_cells"], d["mean"], r["seconds"]))
     print("\nDistances in cell widths but for the model-unit column, all material pairs pooled, "
           "both directions.\n")
@@ -157,8 +166,8 @@ def print_tables(outdir):
 def main():
     if len(sys.argv) == 3 and sys.argv[1] == "--tables":
         print_tables(sys.argv[2])
-    elif len(sys.argv) == 3:
-        run(sys.argv[1], sys.argv[2])
+    elif len(sys.argv) in (3, 4):
+        run(sys.argv[1], sys.argv[2], sys.argv[3].split(",") if len(sys.argv) == 4 else None)
         print_tables(sys.argv[2])
     else:
         sys.exit(__doc__)

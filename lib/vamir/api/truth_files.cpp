@@ -1,6 +1,7 @@
 #include "vamir/api/truth_files.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "vamir/cases/surface_fractions.h"
 #include "vamir/error.h"
@@ -35,6 +36,25 @@ MaterialId background(const Problem& problem, const std::vector<char>& named) {
                    "material but the background");
 }
 
+// `case:NAME` or `case:NAME:SEED`.
+TruthSurface named_case_truth(const Problem& problem, const std::string& spec) {
+  std::string name = spec.substr(case_prefix.size());
+  CaseTruthOptions options;
+  if (const auto colon = name.find(':'); colon != std::string::npos) {
+    const std::string seed = name.substr(colon + 1);
+    name.resize(colon);
+    try {
+      if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos)
+        throw std::invalid_argument(seed);
+      options.random_seed = std::stoull(seed);
+    } catch (const std::logic_error&) {
+      throw UsageError("--truth " + spec + ": the seed `" + seed +
+                       "` is not an integer from 0 to 2^64 - 1");
+    }
+  }
+  return case_truth(name, problem, options);
+}
+
 }  // namespace
 
 TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs) {
@@ -42,7 +62,7 @@ TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& 
   if (specs[0].starts_with(case_prefix)) {
     if (specs.size() > 1)
       throw UsageError("--truth " + specs[0] + " is a whole truth; give it alone");
-    return case_truth(specs[0].substr(case_prefix.size()), problem.grid);
+    return named_case_truth(problem, specs[0]);
   }
   std::vector<NamedSurface> surfaces;
   std::vector<MaterialId> materials;

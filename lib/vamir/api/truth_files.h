@@ -10,7 +10,8 @@
 namespace vamir::inline api {
 
 /// The truth for `problem` from `specs`, each one of:
-/// - `case:NAME`: the closed-form model of the generated case NAME (truth/case_truth.h), alone;
+/// - `case:NAME`: the model of the generated case NAME (truth/case_truth.h), alone;
+///   `case:voronoi:SEED` for sites drawn with generate's --seed SEED (default 1);
 /// - `MATERIAL=FILE`: a closed surface (OBJ, OFF, STL, PLY, VTK polydata) bounding the solid of
 ///   MATERIAL (a name or an id of the problem's);
 /// - `FILE`: the same, for the material named after the file's stem (as generate mesh names it).
@@ -18,7 +19,8 @@ namespace vamir::inline api {
 /// one, else the material named `background`), later ones winning where they nest, as generate
 /// mesh makes them (cases::surface_partition).
 /// \throw UsageError when `specs` is empty, mixes a case with files, names an unknown material
-///        (listing the known ones) or one twice, or no background can be told; as case_truth.
+///        (listing the known ones) or one twice, or no background can be told, or a case's SEED
+///        is not an unsigned 64-bit integer; as case_truth.
 /// \throw InputError when a file cannot be read (meshio::read_region), or as surface_partition
 ///        (open, misoriented or crossing surfaces).
 TruthSurface read_truth(const Problem& problem, const std::vector<std::string>& specs);

@@ -4,7 +4,10 @@ add_library(vamir_truth STATIC
   case_truth.cpp
   face_tree.cpp
   interface_distance.cpp
+  model_truths.cpp
+  sphere_distance.cpp
   surface_samples.cpp
+  tessellation.cpp
 )
 target_link_libraries(vamir_truth PUBLIC vamir_model PRIVATE vamir_cases)
 vamir_library(vamir_truth)

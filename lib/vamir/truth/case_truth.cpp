@@ -1,10 +1,13 @@
 #include "vamir/truth/case_truth.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
+#include "vamir/cases/cases.h"
 #include "vamir/cases/models.h"
 #include "vamir/error.h"
+#include "vamir/truth/detail/model_truths.h"
 
 namespace vamir::inline truth {
 namespace {
@@ -66,26 +69,74 @@ TruthSurface heightfield_truth(const Grid& grid) {
   return t;
 }
 
-int case_dimension(const std::string& name) { return name == "letter-a" ? 2 : 3; }
+int case_dimension(const std::string& name) {
+  return name == "letter-a" || name == "junction" ? 2 : 3;
+}
+
+// The grid's extent over its cells, averaged over its axes.
+double cell_width(const Grid& grid) {
+  const CellCoord n = grid.cells();
+  double sum = 0;
+  for (int a = 0; a < grid.dimension; ++a)
+    sum += (grid.nodes[a].back() - grid.nodes[a].front()) / n[a];
+  return sum / grid.dimension;
+}
+
+// Each material's volume in the problem (world units).
+std::vector<double> material_volumes(const Problem& problem) {
+  std::vector<double> volumes(problem.material_count(), 0.0);
+  const CellCoord n = problem.grid.cells();
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const CellCoord c{i, j, k};
+        const double volume = problem.grid.cell_volume(c);
+        for (const MaterialFraction& f : problem.fractions.cell(problem.grid.index(c)))
+          volumes[f.material] += f.fraction * volume;
+      }
+  return volumes;
+}
+
+TruthSurface checked_voronoi_truth(const Problem& problem, std::uint64_t seed,
+                                   const detail::Tessellation& t) {
+  const int sites = problem.material_count();
+  const std::vector<double> expected = detail::voronoi_volumes(sites, seed);
+  const std::vector<double> given = material_volumes(problem);
+  for (int i = 0; i < sites; ++i)
+    if (std::abs(given[i] - expected[i]) > 1e-9)
+      throw InputError("--truth case:voronoi: material " + std::to_string(i) + " fills " +
+                       std::to_string(given[i]) + " of the domain, but site " + std::to_string(i) +
+                       "'s region of " + std::to_string(sites) + " sites drawn with seed " +
+                       std::to_string(seed) + " fills " + std::to_string(expected[i]) +
+                       "; the fractions are not that case (give case:voronoi:SEED for another "
+                       "seed)");
+  return detail::voronoi_truth(sites, seed, t);
+}
 
 }  // namespace
 
-std::vector<std::string> truth_case_names() {
-  return {"spheres", "letter-a", "heightfield", "bubble"};
-}
+std::vector<std::string> truth_case_names() { return case_names(); }
 
-TruthSurface case_truth(const std::string& name, const Grid& grid) {
+TruthSurface case_truth(const std::string& name, const Problem& problem,
+                        const CaseTruthOptions& options) {
+  const Grid& grid = problem.grid;
   const auto known = truth_case_names();
   if (std::find(known.begin(), known.end(), name) == known.end())
-    throw UsageError("the case `" + name + "` has no closed-form truth; the cases with one are " +
-                     comma_list(known));
+    throw UsageError("no case `" + name + "`; the cases are " + comma_list(known));
   if (grid.dimension != case_dimension(name))
     throw UsageError("the case " + name + " is " + std::to_string(case_dimension(name)) +
                      "D, but the fractions are " + std::to_string(grid.dimension) + "D");
   if (name == "spheres") return spheres_truth();
   if (name == "bubble") return bubble_truth();
   if (name == "letter-a") return letter_truth();
-  return heightfield_truth(grid);
+  if (name == "heightfield") return heightfield_truth(grid);
+  // Triangles up to half a cell wide: four times the default sample spacing.
+  const double width = cell_width(grid);
+  const detail::Tessellation t{truth_tolerance_cells * width, width / 2};
+  if (name == "voronoi") return checked_voronoi_truth(problem, options.random_seed, t);
+  if (name == "sphere-box") return detail::sphere_box_truth(t);
+  if (name == "junction") return detail::junction_truth(t);
+  return detail::swirler_truth(t);
 }
 
 }  // namespace vamir::inline truth

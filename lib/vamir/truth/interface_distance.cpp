@@ -84,8 +84,7 @@ Measured measure(const Samples& samples, const Side& target) {
   tbb::parallel_for(std::size_t(0), samples.points.size(), [&](std::size_t i) {
     const Vec3& p = samples.points[i];
     double d = tree.distance(p);
-    for (const TruthSphere& s : target.spheres)
-      d = std::min(d, std::abs(norm(p - s.centre) - s.radius));
+    for (const TruthSphere& s : target.spheres) d = std::min(d, sphere_distance(s, p));
     m.distance[i] = d;
   });
   return m;

@@ -58,23 +58,39 @@ void sample_face(const TreeFace& face, double spacing, Samples& out) {
 void sample_sphere(const TruthSphere& sphere, int dimension, double spacing, Samples& out) {
   const double r = sphere.radius;
   const double tau = 2 * std::numbers::pi;
+  // A piece keeps the samples on its side of the axis planes; with the sectors a multiple of 4
+  // (and the bands even) no sample lies on a plane, and the kept weights add up to its area.
+  const bool clipped = sphere.octant != std::array<int, 3>{0, 0, 0};
+  const auto round_up = [&](int n, int multiple) {
+    return clipped ? (n + multiple - 1) / multiple * multiple : n;
+  };
+  const auto keep = [&](const Vec3& d) {
+    for (int a = 0; a < 3; ++a)
+      if (sphere.octant[a] * d[a] < 0) return false;
+    return true;
+  };
   if (dimension == 2) {
-    const int n = pieces(tau * r, spacing);
+    const int n = round_up(pieces(tau * r, spacing), 4);
     for (int k = 0; k < n; ++k) {
       const double phi = tau * (k + 0.5) / n;
-      out.points.push_back(sphere.centre + Vec3{r * std::cos(phi), r * std::sin(phi), 0});
+      const Vec3 d{r * std::cos(phi), r * std::sin(phi), 0};
+      if (!keep(d)) continue;
+      out.points.push_back(sphere.centre + d);
       out.weights.push_back(tau * r / n);
     }
     return;
   }
-  const int bands = pieces(2 * r, spacing), sectors = pieces(tau * r, spacing);
+  const int bands = round_up(pieces(2 * r, spacing), 2);
+  const int sectors = round_up(pieces(tau * r, spacing), 4);
   const double weight = 2 * tau * r * r / (double(bands) * sectors);
   for (int b = 0; b < bands; ++b) {
     const double z = -r + 2 * r * (b + 0.5) / bands;
     const double ring = std::sqrt(std::max(0.0, r * r - z * z));
     for (int s = 0; s < sectors; ++s) {
       const double phi = tau * (s + 0.5) / sectors;
-      out.points.push_back(sphere.centre + Vec3{ring * std::cos(phi), ring * std::sin(phi), z});
+      const Vec3 d{ring * std::cos(phi), ring * std::sin(phi), z};
+      if (!keep(d)) continue;
+      out.points.push_back(sphere.centre + d);
       out.weights.push_back(weight);
     }
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The true interfaces a reconstruction is measured against: the surfaces the fractions came from,
 // each piece labelled with the two materials it separates, as a reconstruction's faces are.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -10,13 +11,21 @@
 namespace vamir::inline truth {
 
 /// A sphere (3D) or a circle in the plane z = 0 (2D) of the model, separating `inside` from
-/// `outside`. World units.
+/// `outside`, or the part of it on one side of the axis planes through its centre: on axis a the
+/// points p with octant[a] (p[a] - centre[a]) >= 0 when octant[a] is +1 or -1, all when 0 (an
+/// octant of a sphere, a quadrant of a circle, halves and quarters). World units.
 struct TruthSphere {
   Vec3 centre;
   double radius = 0;
   MaterialId inside = 0;
   MaterialId outside = 0;
+  std::array<int, 3> octant{0, 0, 0};
 };
+
+/// The distance from `p` to the sphere's piece, exact: | |p - c| - r | where the ray from the
+/// centre through p meets the piece, else the distance to the nearest of its edges (arcs of great
+/// circles in the axis planes), on which the nearest point then lies.
+double sphere_distance(const TruthSphere& sphere, const Vec3& p);
 
 /// Triangles (3D) or segments (2D) in `mesh` (their front and back name the materials they
 /// separate; orientation does not matter) and spheres whose distance is closed form. Faces with

@@ -28,6 +28,8 @@ void sample_face(const TreeFace& face, double spacing, Samples& out);
 /// A sphere: Archimedes' equal-area map, n_z = ceil(2 r / spacing) bands of equal height times
 /// n_phi = ceil(2 pi r / spacing) equal sectors, each sampled at its centre with weight
 /// 4 pi r^2 / (n_z n_phi). A circle: ceil(2 pi r / spacing) equal arcs sampled at their middles.
+/// A piece of either (TruthSphere::octant) keeps the samples on its side, n_z rounded up to even
+/// and the sector or arc count to a multiple of 4, so no cell of the map straddles its edges.
 void sample_sphere(const TruthSphere& sphere, int dimension, double spacing, Samples& out);
 
 }  // namespace vamir::inline truth::detail
