@@ -60,9 +60,9 @@ struct InterfaceDistance {
 /// interfaces and are skipped on both sides. Each side is sampled (detail/surface_samples.h) and
 /// every sample's distance to the other side's faces of the same pair is exact (a bounding-volume
 /// hierarchy over them, detail/face_tree.h; spheres and their pieces in closed form,
-/// sphere_distance). Deterministic for any thread count: samples are laid out in face order, their
-/// distances computed in parallel into fixed slots and summed in order. \throw UsageError when the
-/// dimensions of the grid, reconstruction and truth differ,
+/// sphere_distance). Deterministic for any thread count: samples are laid out in face order,
+/// their distances computed in parallel into fixed slots and summed in order.
+/// \throw UsageError when the dimensions of the grid, reconstruction and truth differ,
 ///        samples_per_cell is not positive, or a face names a vertex that does not exist.
 InterfaceDistance interface_distance(const Grid& grid, const Reconstruction& reconstruction,
                                      const TruthSurface& truth,
