@@ -50,6 +50,29 @@ std::string stream_written() {
   return out.str();
 }
 
+/// Grids of other value types, stored as halves and under each compression OpenVDB offers.
+std::string stream_written(std::uint32_t compression, bool half) {
+  openvdb::GridPtrVec grids = two_grids();
+  auto velocity = openvdb::Vec3SGrid::create(openvdb::Vec3s(0, 0, 1));
+  auto pressure = openvdb::DoubleGrid::create(1.0);
+  auto label = openvdb::Int32Grid::create(-1);
+  for (int i = 0; i < 700; i += 7) {
+    velocity->tree().setValue(openvdb::Coord(i, i % 50, 1), openvdb::Vec3s(float(i), 1, 2));
+    pressure->tree().setValue(openvdb::Coord(i % 90, i, -i), 0.25 * i);
+    label->tree().setValue(openvdb::Coord(-i, 3, i % 30), i);
+  }
+  velocity->setName("velocity");
+  pressure->setName("pressure");
+  label->setName("label");
+  grids.insert(grids.end(), {velocity, pressure, label});
+  for (const auto& grid : grids) grid->setSaveFloatAsHalf(half);
+  std::ostringstream out;
+  openvdb::io::Stream stream(out);
+  stream.setCompression(compression);
+  stream.write(grids, file_metadata());
+  return out.str();
+}
+
 std::string file_written() {
   const fs::path path =
       fs::temp_directory_path() / ("vamir_vdb_structure_" + std::to_string(::getpid()) + ".vdb");
@@ -94,6 +117,20 @@ TEST(VdbStructure, FilesOpenVdbWritesPass) {
   // io::File stores grid offsets (the check reaches the second grid) and delayed-load tables.
   EXPECT_NE(file.find(openvdb::io::DelayedLoadMetadata::staticTypeName()), std::string::npos);
   EXPECT_NE(file.find("air"), std::string::npos);
+}
+
+TEST(VdbStructure, EveryCompressionAndHalfFloatsPassToTheLastByte) {
+  using namespace openvdb::io;
+  for (const std::uint32_t compression : std::initializer_list<std::uint32_t>{
+           COMPRESS_NONE, COMPRESS_ZIP, COMPRESS_ACTIVE_MASK, COMPRESS_ZIP | COMPRESS_ACTIVE_MASK,
+           COMPRESS_BLOSC | COMPRESS_ACTIVE_MASK})
+    for (const bool half : {false, true}) {
+      const std::string bytes = stream_written(compression, half);
+      EXPECT_NO_THROW(check_vdb_structure(bytes, "f.vdb")) << compression << " " << half;
+      EXPECT_THROW(check_vdb_structure(bytes.substr(0, bytes.size() - 1), "f.vdb"),
+                   vamir::InputError)
+          << compression << " " << half;
+    }
 }
 
 TEST(VdbStructure, ALyingDescriptorStringIsRefused) {

@@ -160,6 +160,7 @@ void check_header(Cursor& in, std::uint32_t version) {
 struct TreeType {
   std::size_t value_bytes = 0;   ///< in memory, and for the background and tiles
   std::size_t stored_bytes = 0;  ///< of each value in a node's compressed values
+  bool halves = false;           ///< stored as halves (io::HalfReader: nothing for no values)
 };
 
 std::optional<TreeType> tree_type(std::string_view name) {
@@ -175,7 +176,10 @@ std::optional<TreeType> tree_type(std::string_view name) {
                                     {"Tree_vec3s_5_4_3", 12, 6}, {"Tree_vec3d_5_4_3", 24, 6},
                                     {"Tree_vec3i_5_4_3", 12, 12}};
   for (const Known& k : known)
-    if (name == k.name) return TreeType{k.bytes, half ? k.half_bytes : k.bytes};
+    if (name == k.name) {
+      const bool halves = half && k.half_bytes != k.bytes;
+      return TreeType{k.bytes, halves ? k.half_bytes : k.bytes, halves};
+    }
   return std::nullopt;
 }
 
@@ -225,6 +229,7 @@ void check_compressed_values(Cursor& in, const TreeType& type, std::uint32_t com
   const std::size_t count = (compression & compress_active_mask) && flag != no_mask_and_all_values
                                 ? count_on(value_mask)
                                 : values;
+  if (count == 0 && type.halves) return;
   const std::uint64_t raw_bytes = std::uint64_t(count) * type.stored_bytes;
   if (!(compression & (compress_zip | compress_blosc))) {
     in.skip(raw_bytes, part + " (values)");
