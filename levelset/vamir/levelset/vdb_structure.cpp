@@ -88,6 +88,32 @@ class Cursor {
   std::size_t at_ = 0;
 };
 
+/// One table of a delayed-load entry: its byte count (0: stored raw, count entries; UINT32_MAX for
+/// the size table: absent), then a blosc block whose header (bytes 4-7: the uncompressed size)
+/// sizes the table OpenVDB reserves, or the raw entries.
+enum class Absence { impossible, allowed };
+void check_delayed_load_column(Cursor& in, std::uint32_t count, std::size_t entry_bytes,
+                               Absence absence, const std::string& part) {
+  constexpr std::size_t blosc_header_bytes = 16;
+  const std::uint32_t block_bytes = in.u32(part + " size");
+  if (absence == Absence::allowed && block_bytes == std::numeric_limits<std::uint32_t>::max())
+    return;
+  if (block_bytes == 0) {
+    in.skip(std::uint64_t(count) * entry_bytes, part);
+    return;
+  }
+  const std::string_view block = in.bytes(block_bytes, part);
+  if (block.size() < blosc_header_bytes)
+    in.corrupt(part + " is a compressed block of " + std::to_string(block.size()) +
+               " bytes, shorter than its header");
+  // The writer compresses the table padded (97 masks as 128 bytes): bounded, not equal.
+  const std::uint64_t uncompressed = Cursor(block.substr(4), part).unsigned_field(4, part);
+  const std::uint64_t table_bytes = std::uint64_t(count) * entry_bytes;
+  if (uncompressed > 2 * table_bytes + 4096)
+    in.corrupt(part + " declares " + std::to_string(uncompressed) + " uncompressed bytes for " +
+               std::to_string(count) + " entries of " + std::to_string(entry_bytes));
+}
+
 /// io::DelayedLoadMetadata::readValue sizes its tables by the entry count it reads before the
 /// tables' bytes, whether they are stored compressed or not.
 void check_delayed_load_table(Cursor& in, std::uint32_t value_bytes, std::size_t file_bytes,
@@ -97,16 +123,10 @@ void check_delayed_load_table(Cursor& in, std::uint32_t value_bytes, std::size_t
   const std::uint32_t count = in.u32(part + " (entry count)");
   if (count > file_bytes)
     in.corrupt(part + " declares " + std::to_string(count) +
-               " entries, more than the file has "
-               "bytes (" +
-               std::to_string(file_bytes) + ")");
-  const std::uint32_t mask_bytes = in.u32(part + " (mask size)");
-  in.skip(mask_bytes > 0 ? mask_bytes : count, part + " (mask)");
-  const std::uint32_t size_bytes = in.u32(part + " (size table size)");
-  if (size_bytes != std::numeric_limits<std::uint32_t>::max())
-    in.skip(
-        size_bytes > 0 ? std::uint64_t(size_bytes) : std::uint64_t(count) * sizeof(std::int64_t),
-        part + " (size table)");
+               " entries, more than the file has bytes (" + std::to_string(file_bytes) + ")");
+  check_delayed_load_column(in, count, sizeof(std::int8_t), Absence::impossible, part + " (mask)");
+  check_delayed_load_column(in, count, sizeof(std::int64_t), Absence::allowed,
+                            part + " (size table)");
   if (in.position() > end)
     in.corrupt(part + " holds more than the " + std::to_string(value_bytes) + " bytes it declares");
   in.move_to(std::int64_t(end), part);
