@@ -138,8 +138,10 @@ def print_tables(outdir):
         for r in load_rows(outdir, name, res):
             d = r["truth"]["all"]["two_sided"]
             label = r["name"] + (" (%d steps)" % LEVELSET_STEPS if r["name"] == "levelset" else "")
-            print("| %s %d^%d | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
-                name, res, dimension(name), label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
+            # heightfield's grid is N x N x 10 (its z layers are the case's, not --res).
+            size = "%d^2 x 10" % res if name == "heightfield" else "%d^%d" % (res, dimension(name))
+            print("| %s %s | %s | %.3g%% | %.3g | %.3g | %.3g | %.3g | %.1f |" % (
+                name, size, label, 100 * r["e_mixed"], d["mean_cells"], d["p95_cells"],
                 d["max_cells"], d["mean"], r["seconds"]))
     print("\nDistances in cell widths but for the model-unit column, all material pairs pooled, "
           "both directions.\n")
