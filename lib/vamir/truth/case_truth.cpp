@@ -8,6 +8,7 @@
 #include "vamir/cases/models.h"
 #include "vamir/error.h"
 #include "vamir/truth/detail/model_truths.h"
+#include "vamir/truth/interface_distance.h"
 
 namespace vamir::inline truth {
 namespace {
@@ -73,15 +74,6 @@ int case_dimension(const std::string& name) {
   return name == "letter-a" || name == "junction" ? 2 : 3;
 }
 
-// The grid's extent over its cells, averaged over its axes.
-double cell_width(const Grid& grid) {
-  const CellCoord n = grid.cells();
-  double sum = 0;
-  for (int a = 0; a < grid.dimension; ++a)
-    sum += (grid.nodes[a].back() - grid.nodes[a].front()) / n[a];
-  return sum / grid.dimension;
-}
-
 // Each material's volume in the problem (world units).
 std::vector<double> material_volumes(const Problem& problem) {
   std::vector<double> volumes(problem.material_count(), 0.0);
@@ -131,7 +123,7 @@ TruthSurface case_truth(const std::string& name, const Problem& problem,
   if (name == "letter-a") return letter_truth();
   if (name == "heightfield") return heightfield_truth(grid);
   // Triangles up to half a cell wide: four times the default sample spacing.
-  const double width = cell_width(grid);
+  const double width = mean_cell_width(grid);
   const detail::Tessellation t{truth_tolerance_cells * width, width / 2};
   if (name == "voronoi") return checked_voronoi_truth(problem, options.random_seed, t);
   if (name == "sphere-box") return detail::sphere_box_truth(t);

@@ -34,14 +34,6 @@ struct Measured {
   std::vector<double> distance, weight;
 };
 
-double cell_width(const Grid& grid) {
-  const CellCoord n = grid.cells();
-  double sum = 0;
-  for (int a = 0; a < grid.dimension; ++a)
-    sum += (grid.nodes[a].back() - grid.nodes[a].front()) / n[a];
-  return sum / grid.dimension;
-}
-
 void add_faces(const Reconstruction& mesh, const std::string& what,
                std::map<MaterialPair, PairSides>& pairs, Side PairSides::*side) {
   const auto n = std::uint32_t(mesh.points.size());
@@ -124,6 +116,14 @@ double measure_sum(const Samples& s) {
 
 }  // namespace
 
+double mean_cell_width(const Grid& grid) {
+  const CellCoord n = grid.cells();
+  double sum = 0;
+  for (int a = 0; a < grid.dimension; ++a)
+    sum += (grid.nodes[a].back() - grid.nodes[a].front()) / n[a];
+  return sum / grid.dimension;
+}
+
 InterfaceDistance interface_distance(const Grid& grid, const Reconstruction& reconstruction,
                                      const TruthSurface& truth, const DistanceOptions& options) {
   if (reconstruction.dimension != grid.dimension || truth.dimension != grid.dimension ||
@@ -136,7 +136,7 @@ InterfaceDistance interface_distance(const Grid& grid, const Reconstruction& rec
     throw UsageError("samples_per_cell must be positive, not " +
                      std::to_string(options.samples_per_cell));
   InterfaceDistance result;
-  result.cell_width = cell_width(grid);
+  result.cell_width = mean_cell_width(grid);
   result.spacing = result.cell_width / options.samples_per_cell;
   result.all.pair = {outside_material, outside_material};
   std::vector<Measured> kept_to, kept_from;

@@ -12,6 +12,10 @@
 
 namespace vamir::inline truth {
 
+/// The unit of the distances' "cell widths" figures: the grid's extent over its cell count,
+/// averaged over its axes (the cell edge of a uniform cubic grid). World units.
+double mean_cell_width(const Grid& grid);
+
 struct DistanceOptions {
   /// Samples per cell width along a face: the sample spacing is cell_width / this. At 8 the
   /// figures of a PLIC sphere at 16^3 move by under 1% when it is doubled (tests/truth_test.cpp),
