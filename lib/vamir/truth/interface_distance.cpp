@@ -1,12 +1,15 @@
 #include "vamir/truth/interface_distance.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "vamir/error.h"
 #include "vamir/truth/detail/face_tree.h"
@@ -64,15 +67,15 @@ std::map<MaterialPair, PairSides> pair_sides(const Reconstruction& reconstructio
 
 Samples side_samples(const Side& side, int dimension, double spacing) {
   Samples samples;
-  for (const TreeFace& f : side.faces) detail::sample_face(f, spacing, samples);
+  detail::sample_faces(side.faces, spacing, samples);
   for (const TruthSphere& s : side.spheres) detail::sample_sphere(s, dimension, spacing, samples);
   return samples;
 }
 
 // The distance from each sample to the nearest piece of `target`, in parallel into fixed slots.
-Measured measure(const Samples& samples, const Side& target) {
+Measured measure(Samples samples, const Side& target) {
   const FaceTree tree(target.faces);
-  Measured m{std::vector<double>(samples.points.size()), samples.weights};
+  Measured m{std::vector<double>(samples.points.size()), std::move(samples.weights)};
   tbb::parallel_for(std::size_t(0), samples.points.size(), [&](std::size_t i) {
     const Vec3& p = samples.points[i];
     double d = tree.distance(p);
@@ -82,30 +85,59 @@ Measured measure(const Samples& samples, const Side& target) {
   return m;
 }
 
+// The least distance with at least `target` of the weight at or below it, `max` when rounding
+// leaves the weights short of it: a weighted quickselect, expected linear time. Sorting instead
+// (each sample four times, in its pair's sets and in the pooled ones) took four fifths of
+// `score --truth` on a 2M-face PLIC mesh. Sequential, so the same for any thread count.
+double weighted_quantile(std::vector<std::pair<double, double>> v, long double target, double max) {
+  auto lo = v.begin(), hi = v.end();
+  long double below = 0;  // the weight before lo, whose distances are all <= those in [lo, hi)
+  while (hi - lo > 1) {
+    const auto mid = lo + (hi - lo) / 2;
+    std::nth_element(lo, mid, hi);
+    long double left = 0;
+    for (auto it = lo; it != mid; ++it) left += it->second;
+    if (below + left >= target) {
+      hi = mid;
+    } else if (below + left + mid->second >= target) {
+      return mid->first;
+    } else {
+      below += left + mid->second;
+      lo = mid + 1;
+    }
+  }
+  return lo != hi && below + lo->second >= target ? lo->first : max;
+}
+
 // Weighted mean, 95th percentile (the least distance with 95% of the weight at or below it) and
 // maximum; sums in sample order, so the figures do not depend on the thread count.
 DistanceFigures figures(const std::vector<const Measured*>& sets) {
+  std::size_t count = 0;
+  for (const Measured* m : sets) count += m->distance.size();
+  if (count == 0) return {};
   std::vector<std::pair<double, double>> all;
-  for (const Measured* m : sets)
-    for (std::size_t i = 0; i < m->distance.size(); ++i)
-      all.emplace_back(m->distance[i], m->weight[i]);
-  if (all.empty()) return {};
+  all.reserve(count);
   long double sum = 0, total = 0;
   double max = 0;
-  for (const auto& [d, w] : all) {
-    sum += (long double)d * w;
-    total += w;
-    max = std::max(max, d);
-  }
-  std::sort(all.begin(), all.end());
-  long double below = 0;
-  double p95 = max;
-  for (const auto& [d, w] : all)
-    if ((below += w) >= 0.95L * total) {
-      p95 = d;
-      break;
+  for (const Measured* m : sets)
+    for (std::size_t i = 0; i < m->distance.size(); ++i) {
+      const double d = m->distance[i], w = m->weight[i];
+      all.emplace_back(d, w);
+      sum += (long double)d * w;
+      total += w;
+      max = std::max(max, d);
     }
+  const double p95 = weighted_quantile(std::move(all), 0.95L * total, max);
   return {total > 0 ? double(sum / total) : 0.0, p95, max};
+}
+
+// The three figures of `d` side by side (each one sequential: the same for any thread count).
+void set_figures(PairDistance& d, const std::vector<const Measured*>& to,
+                 const std::vector<const Measured*>& from) {
+  std::vector<const Measured*> both = to;
+  both.insert(both.end(), from.begin(), from.end());
+  tbb::parallel_invoke([&] { d.to_truth = figures(to); }, [&] { d.from_truth = figures(from); },
+                       [&] { d.two_sided = figures(both); });
 }
 
 double measure_sum(const Samples& s) {
@@ -146,9 +178,8 @@ InterfaceDistance interface_distance(const Grid& grid, const Reconstruction& rec
   for (const auto& [pair, sides] : pairs) {
     PairDistance d;
     d.pair = pair;
-    const Samples on_reconstruction =
-        side_samples(sides.reconstructed, grid.dimension, result.spacing);
-    const Samples on_truth = side_samples(sides.truth, grid.dimension, result.spacing);
+    Samples on_reconstruction = side_samples(sides.reconstructed, grid.dimension, result.spacing);
+    Samples on_truth = side_samples(sides.truth, grid.dimension, result.spacing);
     d.reconstructed_area = measure_sum(on_reconstruction);
     d.true_area = measure_sum(on_truth);
     d.matched = !on_reconstruction.points.empty() && !on_truth.points.empty();
@@ -158,24 +189,21 @@ InterfaceDistance interface_distance(const Grid& grid, const Reconstruction& rec
       result.pairs.push_back(d);
       continue;
     }
-    const Measured& to = kept_to.emplace_back(measure(on_reconstruction, sides.truth));
-    const Measured& from = kept_from.emplace_back(measure(on_truth, sides.reconstructed));
-    d.to_truth = figures({&to});
-    d.from_truth = figures({&from});
-    d.two_sided = figures({&to, &from});
+    const Measured& to = kept_to.emplace_back(measure(std::move(on_reconstruction), sides.truth));
+    const Measured& from =
+        kept_from.emplace_back(measure(std::move(on_truth), sides.reconstructed));
+    set_figures(d, {&to}, {&from});
     d.samples = std::int64_t(to.distance.size() + from.distance.size());
     result.all.reconstructed_area += d.reconstructed_area;
     result.all.true_area += d.true_area;
     result.all.samples += d.samples;
     result.pairs.push_back(d);
   }
-  std::vector<const Measured*> to_sets, from_sets, both;
-  for (const Measured& m : kept_to) to_sets.push_back(&m), both.push_back(&m);
-  for (const Measured& m : kept_from) from_sets.push_back(&m), both.push_back(&m);
-  result.all.matched = !both.empty();
-  result.all.to_truth = figures(to_sets);
-  result.all.from_truth = figures(from_sets);
-  result.all.two_sided = figures(both);
+  std::vector<const Measured*> to_sets, from_sets;
+  for (const Measured& m : kept_to) to_sets.push_back(&m);
+  for (const Measured& m : kept_from) from_sets.push_back(&m);
+  result.all.matched = !to_sets.empty();
+  set_figures(result.all, to_sets, from_sets);
   return result;
 }
 

@@ -15,14 +15,14 @@ struct Samples {
   std::vector<double> weights;
 };
 
-/// Appends the samples of a face at spacing `spacing` (world units). A triangle is split into m^2
-/// similar triangles, m = ceil(longest edge / spacing), sampled at their centroids with their
-/// areas as weights (the midpoint rule, which handles the kinks of |distance| where two surfaces
-/// cross better than the corners' trapezoid rule: at 8 samples per cell a PLIC sphere's figures
-/// move by under 1% when doubled, the trapezoid rule's by 4%), plus the face's three corners with
-/// weight 0, where the distance from a flat face to a convex surface peaks, for the maximum. A
-/// segment is split into m equal pieces the same way.
-void sample_face(const TreeFace& face, double spacing, Samples& out);
+/// Appends the samples of every face, in face order, at spacing `spacing` (world units). A
+/// triangle is split into m^2 similar triangles, m = ceil(longest edge / spacing), sampled at
+/// their centroids with their areas as weights (the midpoint rule, which handles the kinks of
+/// |distance| where two surfaces cross better than the corners' trapezoid rule: at 8 samples per
+/// cell a PLIC sphere's figures move by under 1% when doubled, the trapezoid rule's by 4%), plus
+/// the face's three corners with weight 0, where the distance from a flat face to a convex surface
+/// peaks, for the maximum. A segment is split into m equal pieces the same way.
+void sample_faces(const std::vector<TreeFace>& faces, double spacing, Samples& out);
 
 /// Appends the samples of a sphere (3D) or circle (2D, in z = 0) at spacing about `spacing`.
 /// A sphere: Archimedes' equal-area map, n_z = ceil(2 r / spacing) bands of equal height times
