@@ -10,7 +10,10 @@
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/api/reconstruct.h"
+#include "vamir/mesh/active_interface.h"
 #include "vamir/metric/score.h"
+#include "vamir/topology/seed.h"
+#include "vamir/topology/seed_mesh.h"
 #include "vamir/validate.h"
 
 using namespace vamir;
@@ -113,13 +116,64 @@ TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
 TEST(Corpus, TheThreeDimensionalDamBreakRegrowsItsTraces) {
   // In 3D the smoothing moves the thin sheets of the smeared surface out of their cells, and a
   // held trace whose faces' vertices lie in the cells around is regrown only by
-  // regrow_share_3d (E 0.222% and a largest cell error of 11.6% without it, no noise floor).
+  // regrow_share_3d (E 0.222% and a largest cell error of 11.6% without it, no noise floor; 0.206%
+  // with it and max_anneals 5, 0.150% with 20 and regrow_reach_3d).
   const Problem p = read_problem((corpus / "dambreak3d-N48-t0.6.vti").string());
   const ReconstructResult r = reconstruct(p);
   EXPECT_EQ(r.score.open_edges, 0);
   EXPECT_LT(r.score.partition_defect, 1e-12);
-  EXPECT_LT(r.score.e_mixed, 2.1e-3);
+  EXPECT_LT(r.score.e_mixed, 1.6e-3);
   EXPECT_LT(r.score.e_max, 0.105);
+}
+
+// The block of `p`'s cells from `lo` (inclusive) to `hi` (exclusive), a problem of its own.
+Problem crop(const Problem& p, CellCoord lo, CellCoord hi) {
+  Problem q;
+  q.materials = p.materials;
+  std::array<std::vector<double>, 3> nodes;
+  for (int a = 0; a < 3; ++a)
+    nodes[a].assign(p.grid.nodes[a].begin() + lo[a], p.grid.nodes[a].begin() + hi[a] + 1);
+  q.grid = make_grid(3, nodes, "the block");
+  q.fractions =
+      Fractions::from_dense(q.grid.cell_count(), int(p.materials.size()), [&](CellIndex c, int m) {
+        const CellCoord at = q.grid.coord(c);
+        return p.fractions.of(p.grid.index({at[0] + lo[0], at[1] + lo[1], at[2] + lo[2]}),
+                              MaterialId(m));
+      });
+  return q;
+}
+
+// Cells where a material of 2-10% is left with less than half of it.
+int starved(const Problem& p, const Reconstruction& mesh) {
+  const RegionVolumes volumes = region_volumes(p.grid, mesh);
+  int count = 0;
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
+    for (const MaterialFraction& e : p.fractions.cell(c))
+      count += e.fraction >= 0.02 && e.fraction <= 0.1 &&
+               volumes.of(c, e.material) < 0.5 * e.fraction * p.grid.cell_volume(c);
+  return count;
+}
+
+TEST(Corpus, SmearedSurfacesRegrowTheCellsBelow) {
+  // interFoam leaves a few percent of air in the cell below a cell the surface crosses; the
+  // surface settles on the face between them, where none of its faces passes through the lower
+  // cell, and only the cell read beside each face (regrow_reach_3d) asks for the air back. A
+  // block of the 3D damBreak by its floor, 16 x 12 x 16 cells.
+  const Problem p =
+      crop(read_problem((corpus / "dambreak3d-N48-t0.3.vti").string()), {0, 0, 4}, {16, 12, 20});
+  const Reconstruction start = topology::seed_mesh(topology::seed(p));
+  mesh::ActiveInterfaceOptions flat;
+  flat.regrow_reach_3d = 0;
+  const Reconstruction reached = mesh::evolve_active_interface(p, start).mesh;
+  const Reconstruction unreached = mesh::evolve_active_interface(p, start, flat).mesh;
+  const Score with = score(p, reached), without = score(p, unreached);
+  EXPECT_EQ(with.open_edges, 0);
+  EXPECT_LT(with.partition_defect, 1e-12);
+  // Measured: E 0.106% against 0.112%, largest cell error 5.6% against 6.4%, 16 starved cells
+  // against 20.
+  EXPECT_LT(with.e_mixed, 0.97 * without.e_mixed);
+  EXPECT_LT(with.e_max, without.e_max);
+  EXPECT_LT(starved(p, reached), starved(p, unreached));
 }
 
 TEST(Corpus, TheFourPhaseDamBreakKeepsItsThinLayers) {

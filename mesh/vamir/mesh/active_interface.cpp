@@ -50,6 +50,8 @@ void check_options(const Problem& problem, const Reconstruction& mesh,
           "the keep limits must be >= 0");
   require(o.regrow_share_2d >= 0 && o.regrow_share_2d <= 1, "regrow_share_2d must be in [0, 1]");
   require(o.regrow_share_3d >= 0 && o.regrow_share_3d <= 1, "regrow_share_3d must be in [0, 1]");
+  require(o.regrow_reach_3d >= 0 && o.regrow_reach_3d <= 1.0 / 3,
+          "regrow_reach_3d must be in [0, 1/3]");
 }
 
 }  // namespace

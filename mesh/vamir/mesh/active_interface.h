@@ -110,7 +110,12 @@ struct ActiveInterfaceOptions {
   double stall_improvement = 0.05;
   double anneal_factor = 0.95;
   double alpha_anneal_factor = 0.25;
-  int max_anneals = 5;            ///< stop (converged) after this many reductions
+  /// Stop (converged) after this many reductions. At 5, runs on solver output stopped while E was
+  /// still falling by 1-2% a sweep (`dambreak3d-N48-t0.3`: 0.167% after 69 sweeps; at 20: 0.127%
+  /// after 129); analytic cases that reach the tolerance stop as before, the others gain
+  /// (swirler 64^3: E 0.018% -> 0.014% in 157 sweeps instead of 95; voronoi 32^3 0.030% ->
+  /// 0.024%).
+  int max_anneals = 20;
   int subdivision_interval = 10;  ///< sweeps between subdivision (and coarsening) passes
   /// Coarsening, the opposite of subdivision (the seed mesh is at subcell resolution, far finer
   /// than the interface needs; the paper only subdivides): after coarsen_after sweeps, and then
@@ -161,6 +166,20 @@ struct ActiveInterfaceOptions {
   /// 0.222% -> 0.206% (largest cell error 11.6% -> 9.9%), sphere-box 64^3 0.0181% -> 0.0099%,
   /// swirler 64^3 0.021% -> 0.018% (9.4% -> 5.1%), voronoi 0.0304% -> 0.0302%.
   double regrow_share_3d = 0.5;
+  /// The 3D regrowth also reads the cell beside each face's centroid on the side away from A, this
+  /// share of the longest allowed edge off the face (at most 1/3: the point stays within the
+  /// block grown by one cell; 0: off). Solver output's smeared surfaces leave a few percent of
+  /// the upper material in the cell below a cell the surface crosses (damBreak 3D: 6.8% of air
+  /// under 76%), fractions no plane matches: the surface settles on the cells' shared face, where
+  /// no face passes through the lower cell and the one vertex of a face carrying A in it sits at
+  /// its corner. `dambreak3d-N48-t0.3`, no noise floor: E 0.167% -> 0.149% (max_anneals 5),
+  /// 0.127% -> 0.111% (max_anneals 20); with both changes, against neither: sphere-box 64^3 E
+  /// 0.0099% (largest cell error 4.0% -> 2.0%), swirler 64^3 0.018% -> 0.014% (5.1% -> 3.8%),
+  /// voronoi 32^3 0.030% -> 0.024% (4.09% -> 4.16%, from the anneals), spheres and bubble as before.
+  /// Taking such a cell even where a vertex of A lies in it (not kept: the carried_in condition
+  /// stays) helped the dambreak more (0.078%) but overfed voronoi's junction cells (largest cell
+  /// error 4.1% -> 5.5%, 5.3-8.1% over three random seeds, against 4.1-5.5%).
+  double regrow_reach_3d = 1.0 / 3;
   /// n_A in F_ext is the mean of the vertex's faces' unit normals into A divided by its length,
   /// but by no less than this: the mean is short at tips, creases and junctions, where the
   /// unnormalized mean weakened the volume force (four-phase damBreak 96^2 at t = 0.5 s: largest

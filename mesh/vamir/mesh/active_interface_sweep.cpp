@@ -94,8 +94,21 @@ double ActiveInterfaceState::volume_force_error(std::uint32_t v, MaterialId mate
     regrow_from(a * 0.5 + (b + d) * 0.25);
     regrow_from(b * 0.5 + (a + d) * 0.25);
     regrow_from(d * 0.5 + (a + b) * 0.25);
+    if (options.regrow_reach_3d > 0)
+      regrow_from((a + b + d) * (1.0 / 3) + off_face(face, material));
   }
   return error;
+}
+
+// From a face of `material` into the cell beside it, away from the material, by regrow_reach_3d
+// of the longest edge along each axis: with the centroid at most 2/3 of that from the vertex and
+// the reach at most 1/3, the point stays within one smallest cell width of the vertex, inside the
+// block grown by one cell.
+Vec3 ActiveInterfaceState::off_face(const Face& face, MaterialId material) const {
+  const Vec3 into = unit_normal(face) * (face.back == material ? 1.0 : -1.0);
+  Vec3 off;
+  for (int a = 0; a < 3; ++a) off[a] = into[a] * max_edge[a] * options.regrow_reach_3d;
+  return off;
 }
 
 bool ActiveInterfaceState::carried_in(CellIndex cell, MaterialId material) const {

@@ -75,7 +75,8 @@ ParameterList ExplicitStrategy::parameters() const {
           {"keep_material_above", o.keep_material_above},
           {"keep_material_above_2d", o.keep_material_above_2d},
           {"regrow_share_2d", o.regrow_share_2d},
-          {"regrow_share_3d", o.regrow_share_3d}};
+          {"regrow_share_3d", o.regrow_share_3d},
+          {"regrow_reach_3d", o.regrow_reach_3d}};
 }
 
 void register_explicit_strategy(StrategyRegistry& registry) {

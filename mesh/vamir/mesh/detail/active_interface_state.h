@@ -206,11 +206,15 @@ struct ActiveInterfaceState {
   /// F_ext(A) = eps(c, A) (mean unit normal into A) with each component scaled by c's width
   /// along its axis, world units (see active_interface.h).
   Vec3 external_force(std::uint32_t v, MaterialId material, CellIndex c) const;
-  /// eps(c, A), or the error of a cell that a face of v carrying A passes through, where A is
+  /// eps(c, A), or the error of a cell that a face of v carrying A passes through (3D: or that
+  /// lies beside the face's centroid, away from A: regrow_reach_3d), where A is
   /// held and short of its fraction by more than regrow_share_2d (3D: regrow_share_3d) of it
   /// and, in 3D, no vertex of a face carrying A lies (carried_in), when that is more negative
   /// (ActiveInterfaceOptions::regrow_share_2d, regrow_share_3d).
   double volume_force_error(std::uint32_t v, MaterialId material, CellIndex c) const;
+  /// The offset from a point of `face` into the cell beside it on the side away from `material`
+  /// (ActiveInterfaceOptions::regrow_reach_3d).
+  Vec3 off_face(const Face& face, MaterialId material) const;
   /// Whether a vertex of a face carrying `material` lay in `cell` at the start of the sweep.
   bool carried_in(CellIndex cell, MaterialId material) const;
   /// Records `carried` at the start of a sweep (3D with regrow_share_3d > 0; else empty).
