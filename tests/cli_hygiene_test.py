@@ -22,7 +22,7 @@ BIG_CELLS = BIG[0] * BIG[1] * BIG[2]
 # The refusals must be fast and small; the bounds leave room for a loaded machine (the must-show
 # figures, under a second and 200 MB, are measured with /usr/bin/time -v in the README).
 MAX_SECONDS = 5.0
-MAX_RSS_KB = 200 * 1024
+MAX_RSS_KB = cli_support.REFUSAL_MAX_RSS_KB
 
 TETRAHEDRON_OBJ = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4"
 TETRAHEDRON_OFF = (b"OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"

@@ -16,7 +16,7 @@ import cli_support
 
 # The refusals must be fast and small; the bounds leave room for a loaded machine.
 MAX_SECONDS = 5.0
-MAX_RSS_KB = 200 * 1024
+MAX_RSS_KB = cli_support.REFUSAL_MAX_RSS_KB
 FACES_2_28 = 1 << 28
 
 

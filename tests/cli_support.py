@@ -12,6 +12,11 @@ import unittest
 
 executable = None
 
+# The peak memory a refusal may take: the must-show figure, 200 MB (the README measures it with
+# /usr/bin/time -v). Under cmake/sanitize.sh (VAMIR_SANITIZED=1) AddressSanitizer's shadow memory
+# and quarantine add 5-140 MB to such a run (measured 206-344 MB), hence three times as much.
+REFUSAL_MAX_RSS_KB = 200 * 1024 * (3 if os.environ.get("VAMIR_SANITIZED") == "1" else 1)
+
 
 def run(*args, cwd=None):
     return subprocess.run([executable, *map(str, args)], capture_output=True, text=True, cwd=cwd)
