@@ -114,7 +114,7 @@ struct ActiveInterfaceOptions {
   /// still falling by 1-2% a sweep (`dambreak3d-N48-t0.3`: 0.167% after 69 sweeps; at 20: 0.127%
   /// after 129); analytic cases that reach the tolerance stop as before, the others gain
   /// (swirler 64^3: E 0.018% -> 0.014% in 157 sweeps instead of 95; voronoi 32^3 0.030% ->
-  /// 0.024%).
+  /// 0.024%; in 2D letter-a 0.0024% -> 0.0017%, damBreak 96^2 at t = 0.6 s 0.0050% -> 0.0020%).
   int max_anneals = 20;
   int subdivision_interval = 10;  ///< sweeps between subdivision (and coarsening) passes
   /// Coarsening, the opposite of subdivision (the seed mesh is at subcell resolution, far finer
@@ -167,7 +167,7 @@ struct ActiveInterfaceOptions {
   /// swirler 64^3 0.021% -> 0.018% (9.4% -> 5.1%), voronoi 0.0304% -> 0.0302%.
   double regrow_share_3d = 0.5;
   /// The 3D regrowth also reads the cell beside each face's centroid on the side away from A, this
-  /// share of the longest allowed edge off the face (at most 1/3: the point stays within the
+  /// share of the edge-extent limit off the face (at most 1/3: the point stays within the
   /// block grown by one cell; 0: off). Solver output's smeared surfaces leave a few percent of
   /// the upper material in the cell below a cell the surface crosses (damBreak 3D: 6.8% of air
   /// under 76%), fractions no plane matches: the surface settles on the cells' shared face, where

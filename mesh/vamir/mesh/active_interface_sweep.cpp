@@ -101,9 +101,9 @@ double ActiveInterfaceState::volume_force_error(std::uint32_t v, MaterialId mate
 }
 
 // From a face of `material` into the cell beside it, away from the material, by regrow_reach_3d
-// of the longest edge along each axis: with the centroid at most 2/3 of that from the vertex and
-// the reach at most 1/3, the point stays within one smallest cell width of the vertex, inside the
-// block grown by one cell.
+// of the edge-extent limit along each axis (max_edge): with the face's centroid at most 2/3 of
+// that from the vertex and the reach at most 1/3, the point stays within one smallest cell width
+// of the vertex, inside the block grown by one cell.
 Vec3 ActiveInterfaceState::off_face(const Face& face, MaterialId material) const {
   const Vec3 into = unit_normal(face) * (face.back == material ? 1.0 : -1.0);
   Vec3 off;
