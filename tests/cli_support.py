@@ -26,16 +26,22 @@ def wait_until_signals_are_watched(proc, timeout=60):
     """Returns once `proc` (a vamir command) blocks SIGINT and SIGTERM, which it does at the start
     of main when its signal watcher starts (cli/interrupt.cpp); a signal sent earlier, while a
     loaded machine is still loading the program's libraries, ends it by the signal's default
-    action, before it has done anything. False if it ended or the timeout passed first."""
+    action, before it has done anything. The mask is read only once the process runs the
+    program (its name is the program's): between fork and exec Python's child can block every
+    signal, which would read as watched and let a signal reach the program before its main (the
+    likely cause of one exit -2 under the sanitizers). False if it ended or the timeout passed
+    first."""
     wanted = (1 << (signal.SIGINT - 1)) | (1 << (signal.SIGTERM - 1))
+    program = os.path.basename(proc.args[0])[:15]  # the kernel keeps 15 characters of a name
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline and proc.poll() is None:
         try:
             with open(f"/proc/{proc.pid}/status") as f:
-                blocked = next(int(line.split()[1], 16) for line in f if line.startswith("SigBlk:"))
-        except (OSError, StopIteration):
+                fields = dict(line.split(":", 1) for line in f if ":" in line)
+            name, blocked = fields["Name"].strip(), int(fields["SigBlk"].split()[0], 16)
+        except (OSError, KeyError, ValueError):
             return False
-        if blocked & wanted == wanted:
+        if name == program and blocked & wanted == wanted:
             return True
         time.sleep(0.01)
     return False
