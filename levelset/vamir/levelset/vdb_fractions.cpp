@@ -171,7 +171,15 @@ AxisMap axis_map(const openvdb::math::Transform& t, const std::string& name,
     throw InputError(path + ": grid '" + name +
                      "' has a non-linear (frustum) transform; vamir reads "
                      "axis-aligned grids (a scale and a translation)");
-  const openvdb::Mat4d m = t.baseMap()->getAffineMap()->getMat4();
+  openvdb::Mat4d m;
+  try {
+    m = t.baseMap()->getAffineMap()->getMat4();
+  } catch (const openvdb::ArithmeticError&) {
+    // OpenVDB refuses to invert a map with a zero or nearly zero scale (found by fuzzing).
+    throw InputError(path + ": grid '" + name +
+                     "' has a singular transform (a voxel size of 0 or nearly 0); the rule is "
+                     "a finite and positive voxel size along every axis");
+  }
   AxisMap map;
   double largest = 0;
   for (int a = 0; a < 3; ++a) {
