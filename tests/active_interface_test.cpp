@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 
+#include "problem_block.h"
 #include "vamir/cases/cases.h"
 #include "vamir/mesh/interface_mesh.h"
 #include "vamir/mesh/subdivision.h"
@@ -21,6 +22,7 @@ namespace vamir::mesh {
 namespace {
 
 using vamir::testing::largest_volume_difference;
+using vamir::testing::problem_block;
 
 // A material id for every point of the domain.
 using Shape = std::function<MaterialId(const Vec3&)>;
@@ -242,31 +244,13 @@ Reconstruction interface_only(const Reconstruction& r) {
   return out;
 }
 
-// The cells [first, first + count) along x and y, and all along z, of `problem`.
-Problem crop(const Problem& problem, int first, int count) {
-  const Grid& g = problem.grid;
-  std::array<std::vector<double>, 3> nodes{
-      std::vector<double>(g.nodes[0].begin() + first, g.nodes[0].begin() + first + count + 1),
-      std::vector<double>(g.nodes[1].begin() + first, g.nodes[1].begin() + first + count + 1),
-      g.nodes[2]};
-  Problem out;
-  out.grid = make_grid(3, nodes, "crop");
-  out.materials = problem.materials;
-  std::vector<std::vector<MaterialFraction>> cells(out.grid.cell_count());
-  for (CellIndex c = 0; c < out.grid.cell_count(); ++c) {
-    const CellCoord k = out.grid.coord(c);
-    const auto fractions = problem.fractions.cell(g.index({k[0] + first, k[1] + first, k[2]}));
-    cells[c].assign(fractions.begin(), fractions.end());
-  }
-  out.fractions = Fractions::from_cells(std::move(cells));
-  return out;
-}
-
 // A 32^2 x 10 piece of heightfield at 256^2 x 10 (exact fractions), where the cells are three
 // times as tall as wide and so are the seed's staircase risers. No face may end up overhanging
 // (facing down into the ground), and the interface must be far smoother than the staircase.
 TEST(ActiveInterface, FlatCellsGiveNoOverhangs) {
-  const Problem problem = crop(generate_case("heightfield", {.resolution = 256}), 96, 32);
+  const Problem heightfield = generate_case("heightfield", {.resolution = 256});
+  const Problem problem =
+      problem_block(heightfield, {96, 96, 0}, {128, 128, heightfield.grid.cells()[2]});
   // Exact fractions: every one is kept, so the seed and the evolution see the same ones.
   const Reconstruction start = seed_mesh(seed(problem, {.noise_floor = 0}));
   const ActiveInterfaceResult r = evolve_active_interface(problem, start);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "problem_block.h"
 #include "vamir/analysis/region_surfaces.h"
 #include "vamir/api/problem_files.h"
 #include "vamir/api/reconstruct.h"
@@ -88,6 +89,24 @@ TEST(Corpus, TheNoiseFloorTakesTheSpecksOutOfTheDamBreak) {
   EXPECT_EQ(cleaned.score.open_edges, 0);
 }
 
+// Cells holding between `least` and `most` of a material, and those of them left with less than
+// half of it by `mesh`.
+struct Traces {
+  int cells = 0, traces = 0;
+};
+
+Traces traces_left(const Problem& p, const Reconstruction& mesh, double least, double most) {
+  const RegionVolumes volumes = region_volumes(p.grid, mesh);
+  Traces t;
+  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
+    for (const MaterialFraction& e : p.fractions.cell(c)) {
+      if (e.fraction < least || e.fraction > most) continue;
+      ++t.cells;
+      t.traces += volumes.of(c, e.material) < 0.5 * e.fraction * p.grid.cell_volume(c);
+    }
+  return t;
+}
+
 TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
   // interFoam smears the free surface over two or three cells, leaving films of a few percent of
   // a cell above it. Before the evolution held and regrew them, their cells lost the water
@@ -101,14 +120,7 @@ TEST(Corpus, ThinFilmsOfTheDamBreakKeepTheirVolume) {
   EXPECT_LT(r.score.e_mixed, 1e-4);
   // Films of 0.1-5% keep at least half of their material, all but a few, which the regrowth
   // does not reach (2 of 324 with the defaults).
-  const RegionVolumes volumes = region_volumes(p.grid, r.reconstruction);
-  int films = 0, traces = 0;
-  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
-    for (const MaterialFraction& e : p.fractions.cell(c)) {
-      if (e.fraction < 1e-3 || e.fraction > 0.05) continue;
-      ++films;
-      if (volumes.of(c, e.material) < 0.5 * e.fraction * p.grid.cell_volume(c)) ++traces;
-    }
+  const auto [films, traces] = traces_left(p, r.reconstruction, 1e-3, 0.05);
   EXPECT_GT(films, 300);
   EXPECT_LT(traces, films / 50) << traces << " of " << films << " films left as traces";
 }
@@ -126,41 +138,13 @@ TEST(Corpus, TheThreeDimensionalDamBreakRegrowsItsTraces) {
   EXPECT_LT(r.score.e_max, 0.105);
 }
 
-// The block of `p`'s cells from `lo` (inclusive) to `hi` (exclusive), a problem of its own.
-Problem crop(const Problem& p, CellCoord lo, CellCoord hi) {
-  Problem q;
-  q.materials = p.materials;
-  std::array<std::vector<double>, 3> nodes;
-  for (int a = 0; a < 3; ++a)
-    nodes[a].assign(p.grid.nodes[a].begin() + lo[a], p.grid.nodes[a].begin() + hi[a] + 1);
-  q.grid = make_grid(3, nodes, "the block");
-  q.fractions =
-      Fractions::from_dense(q.grid.cell_count(), int(p.materials.size()), [&](CellIndex c, int m) {
-        const CellCoord at = q.grid.coord(c);
-        return p.fractions.of(p.grid.index({at[0] + lo[0], at[1] + lo[1], at[2] + lo[2]}),
-                              MaterialId(m));
-      });
-  return q;
-}
-
-// Cells where a material of 2-10% is left with less than half of it.
-int starved(const Problem& p, const Reconstruction& mesh) {
-  const RegionVolumes volumes = region_volumes(p.grid, mesh);
-  int count = 0;
-  for (CellIndex c = 0; c < p.grid.cell_count(); ++c)
-    for (const MaterialFraction& e : p.fractions.cell(c))
-      count += e.fraction >= 0.02 && e.fraction <= 0.1 &&
-               volumes.of(c, e.material) < 0.5 * e.fraction * p.grid.cell_volume(c);
-  return count;
-}
-
 TEST(Corpus, SmearedSurfacesRegrowTheCellsBelow) {
   // interFoam leaves a few percent of air in the cell below a cell the surface crosses; the
   // surface settles on the face between them, where none of its faces passes through the lower
   // cell, and only the cell read beside each face (regrow_reach_3d) asks for the air back. A
   // block of the 3D damBreak by its floor, 16 x 12 x 16 cells.
-  const Problem p =
-      crop(read_problem((corpus / "dambreak3d-N48-t0.3.vti").string()), {0, 0, 4}, {16, 12, 20});
+  const Problem p = vamir::testing::problem_block(
+      read_problem((corpus / "dambreak3d-N48-t0.3.vti").string()), {0, 0, 4}, {16, 12, 20});
   const Reconstruction start = topology::seed_mesh(topology::seed(p));
   mesh::ActiveInterfaceOptions flat;
   flat.regrow_reach_3d = 0;
@@ -169,11 +153,11 @@ TEST(Corpus, SmearedSurfacesRegrowTheCellsBelow) {
   const Score with = score(p, reached), without = score(p, unreached);
   EXPECT_EQ(with.open_edges, 0);
   EXPECT_LT(with.partition_defect, 1e-12);
-  // Measured: E 0.106% against 0.112%, largest cell error 5.6% against 6.4%, 16 starved cells
-  // against 20.
+  // Measured: E 0.106% against 0.112%, largest cell error 5.6% against 6.4%, 16 cells of 2-10%
+  // of a material left with less than half of it against 20.
   EXPECT_LT(with.e_mixed, 0.97 * without.e_mixed);
   EXPECT_LT(with.e_max, without.e_max);
-  EXPECT_LT(starved(p, reached), starved(p, unreached));
+  EXPECT_LT(traces_left(p, reached, 0.02, 0.1).traces, traces_left(p, unreached, 0.02, 0.1).traces);
 }
 
 TEST(Corpus, TheFourPhaseDamBreakKeepsItsThinLayers) {
