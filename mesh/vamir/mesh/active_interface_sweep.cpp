@@ -90,12 +90,12 @@ double ActiveInterfaceState::volume_force_error(std::uint32_t v, MaterialId mate
       continue;
     }
     const Vec3& d = mesh.points[face.vertex[2]];
-    regrow_from((a + b + d) * (1.0 / 3));
+    const Vec3 centroid = (a + b + d) * (1.0 / 3);
+    regrow_from(centroid);
     regrow_from(a * 0.5 + (b + d) * 0.25);
     regrow_from(b * 0.5 + (a + d) * 0.25);
     regrow_from(d * 0.5 + (a + b) * 0.25);
-    if (options.regrow_reach_3d > 0)
-      regrow_from((a + b + d) * (1.0 / 3) + off_face(face, material));
+    if (options.regrow_reach_3d > 0) regrow_from(centroid + off_face(face, material));
   }
   return error;
 }
