@@ -482,7 +482,14 @@ TEST(ClipTriangle, LatticeTrianglesOnGridLinesAreConsistent) {
   }
 }
 
-TEST(AxisSplit, FastLocateMatchesGridLocate) {
+// Grid::locate guesses from the mean spacing and walks; it must answer as the binary search does.
+int locate_by_search(const Grid& g, int axis, double x) {
+  const auto& n = g.nodes[axis];
+  const int i = int(std::upper_bound(n.begin(), n.end(), x) - n.begin()) - 1;
+  return std::clamp(i, 0, int(n.size()) - 2);
+}
+
+TEST(GridLocate, MatchesTheBinarySearch) {
   std::mt19937 rng(19);
   std::uniform_real_distribution<double> u(-0.3, 1.3);
   for (int trial = 0; trial < 20; ++trial) {
@@ -492,16 +499,18 @@ TEST(AxisSplit, FastLocateMatchesGridLocate) {
     }
     for (int axis = 0; axis < 3; ++axis) {
       for (double x : g.nodes[axis]) {
-        EXPECT_EQ(geometry::detail::locate(g, axis, x), g.locate(axis, x));
-        EXPECT_EQ(geometry::detail::locate(g, axis, std::nextafter(x, -1.0)),
-                  g.locate(axis, std::nextafter(x, -1.0)));
-        EXPECT_EQ(geometry::detail::locate(g, axis, std::nextafter(x, 2.0)),
-                  g.locate(axis, std::nextafter(x, 2.0)));
+        EXPECT_EQ(g.locate(axis, x), locate_by_search(g, axis, x));
+        EXPECT_EQ(g.locate(axis, std::nextafter(x, -1.0)),
+                  locate_by_search(g, axis, std::nextafter(x, -1.0)));
+        EXPECT_EQ(g.locate(axis, std::nextafter(x, 2.0)),
+                  locate_by_search(g, axis, std::nextafter(x, 2.0)));
       }
       for (int k = 0; k < 200; ++k) {
         const double x = u(rng);
-        EXPECT_EQ(geometry::detail::locate(g, axis, x), g.locate(axis, x));
+        EXPECT_EQ(g.locate(axis, x), locate_by_search(g, axis, x));
       }
+      for (const double x : {-INFINITY, INFINITY, NAN})
+        EXPECT_EQ(g.locate(axis, x), locate_by_search(g, axis, x));
     }
   }
 }

@@ -94,11 +94,31 @@ bool Grid::is_uniform() const {
   return true;
 }
 
+// A guess from the mean spacing, corrected by a short walk (exact on uniform grids up to
+// rounding), with the binary search only where the guess is far off (strongly graded axes): the
+// active interface's sweeps and the clipping locate points so often that the binary search alone
+// was a tenth of a sweep.
 int Grid::locate(int axis, double x) const {
   const auto& n = nodes[axis];
+  const int cells = int(n.size()) - 1;
+  const double t = (x - n.front()) / (n.back() - n.front()) * cells;
+  if (!(t > 0)) {
+    if (std::isnan(t)) return cells - 1;  // as the binary search: NaN is below no node
+    return 0;
+  }
+  int i = t < cells ? int(t) : cells - 1;
+  for (int step = 0; step < 3; ++step) {
+    if (n[i] > x) {
+      if (i == 0) return 0;
+      --i;
+    } else if (i + 1 < cells && n[i + 1] <= x) {
+      ++i;
+    } else {
+      return i;
+    }
+  }
   const auto it = std::upper_bound(n.begin(), n.end(), x);
-  const int i = int(it - n.begin()) - 1;
-  return std::clamp(i, 0, int(n.size()) - 2);
+  return std::clamp(int(it - n.begin()) - 1, 0, cells - 1);
 }
 
 Grid make_uniform_grid(int dimension, CellCoord cells, Vec3 origin, Vec3 spacing,

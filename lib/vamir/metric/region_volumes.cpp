@@ -137,7 +137,7 @@ void add_column_piece(const Grid& grid, const Columns& columns, const Piece& pie
       free_slot ^= 1;
     }
   } else {
-    first = geometry::detail::locate(grid, axis, lo);
+    first = grid.locate(axis, lo);
     if (first > 0) sink.below(column, first - 1, projected_measure(piece));
   }
   const int last = hi >= z.back() ? columns.layers - 1

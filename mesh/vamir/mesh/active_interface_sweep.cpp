@@ -124,11 +124,19 @@ void ActiveInterfaceState::record_carried() {
                       auto& local = found.local();
                       for (std::uint32_t v = range.begin(); v != range.end(); ++v) {
                         const CellIndex cell = grid.index(cell_holding(mesh.points[v]));
+                        // A vertex's faces name its two or three materials many times over:
+                        // listed once here, the sort below has a sixth of the pairs to order.
+                        const std::size_t first = local.size();
                         for (const std::uint32_t f : topology.vertex_faces[v]) {
                           const Face& face = mesh.faces[f];
                           if (face.front == face.back) continue;
-                          if (face.front >= 0) local.emplace_back(cell, face.front);
-                          if (face.back >= 0) local.emplace_back(cell, face.back);
+                          for (const MaterialId m : {face.front, face.back}) {
+                            if (m < 0) continue;
+                            bool listed = false;
+                            for (std::size_t i = first; i < local.size() && !listed; ++i)
+                              listed = local[i].second == m;
+                            if (!listed) local.emplace_back(cell, m);
+                          }
                         }
                       }
                     });

@@ -109,34 +109,13 @@ inline Side split(const Polygon& p, int axis, double c, Polygon& below, Polygon&
   return Side::both;
 }
 
-/// grid.locate(axis, x) for finite x, faster: a guess from the mean spacing, corrected by a short
-/// walk, with the binary search only when the guess is far off (strongly non-uniform axes).
-inline int locate(const Grid& grid, int axis, double x) {
-  const auto& n = grid.nodes[axis];
-  const int cells = int(n.size()) - 1;
-  const double t = (x - n.front()) / (n.back() - n.front()) * cells;
-  if (!(t > 0)) return 0;
-  int i = t < cells ? int(t) : cells - 1;
-  for (int step = 0; step < 3; ++step) {
-    if (n[i] > x) {
-      if (i == 0) return 0;
-      --i;
-    } else if (i + 1 < cells && n[i + 1] <= x) {
-      ++i;
-    } else {
-      return i;
-    }
-  }
-  return grid.locate(axis, x);
-}
-
 /// The first and last cell along `axis` whose span overlaps [lo, hi] with positive length (a piece
 /// ending exactly on a node does not reach the next cell). \pre lo <= hi, both within the grid.
 inline std::pair<int, int> cell_span(const Grid& grid, int axis, double lo, double hi) {
   const auto& n = grid.nodes[axis];
-  const int first = locate(grid, axis, lo);
+  const int first = grid.locate(axis, lo);
   if (hi <= n[first + 1]) return {first, first};
-  int last = locate(grid, axis, hi);
+  int last = grid.locate(axis, hi);
   if (last > first && n[last] >= hi) --last;
   return {first, last};
 }
