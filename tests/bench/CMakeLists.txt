@@ -20,3 +20,7 @@ vamir_warnings(seed_bench)
 add_executable(explicit_bench explicit_bench.cpp)
 target_link_libraries(explicit_bench PRIVATE vamir::vamir benchmark::benchmark)
 vamir_warnings(explicit_bench)
+
+add_executable(scaling_bench scaling_bench.cpp)
+target_link_libraries(scaling_bench PRIVATE vamir::vamir)
+vamir_warnings(scaling_bench)

@@ -9,6 +9,7 @@
 #include "vamir/limits.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/explicit_strategy.h"
+#include "vamir/mesh/wall_coarsening.h"
 #include "vamir/topology/seed_mesh.h"
 
 namespace vamir::inline api {
@@ -46,8 +47,11 @@ class ExplicitStepper : public Stepper {
     pending_pass_ = steps_ % options_.subdivision_interval == 0;
   }
   double error() const override { return interface_->error(); }
+  // The output form, as the explicit strategy returns it: the walls coarsened (the evolving mesh
+  // keeps its fine walls).
   Reconstruction mesh() const override {
     Reconstruction mesh = interface_->mesh();
+    mesh::coarsen_walls(mesh, problem_->grid);
     mesh.materials = problem_->materials;
     return mesh;
   }

@@ -76,7 +76,9 @@ class Evolution {
   /// The paper's E from the evolution's own volumes: mean over mixed cells of max_i |eps(c, i)|
   /// (fraction units). Reports take theirs from the metric (score.h) of mesh().
   double error() const;
-  /// The current interface mesh, world units, materials named as the problem's.
+  /// The current interface mesh, world units, materials named as the problem's; the explicit
+  /// strategy's with its flat wall patches coarsened (mesh/wall_coarsening.h), as reconstruct
+  /// returns it.
   Reconstruction mesh() const;
   /// The evolution's own per-cell volumes in the metric's layout.
   RegionVolumes volumes() const;

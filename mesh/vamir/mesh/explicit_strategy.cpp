@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "vamir/error.h"
+#include "vamir/mesh/wall_coarsening.h"
 #include "vamir/topology/seed_mesh.h"
 
 namespace vamir::mesh {
@@ -46,6 +47,9 @@ StrategyResult ExplicitStrategy::evolve(const Problem& problem, const Seed& seed
   ActiveInterfaceResult evolved =
       evolve_active_interface(problem, std::move(initial), options_, control);
   result.stage_seconds.emplace_back("evolve", seconds_since(start));
+  start = std::chrono::steady_clock::now();
+  coarsen_walls(evolved.mesh, problem.grid);
+  result.stage_seconds.emplace_back("walls", seconds_since(start));
   result.reconstruction = std::move(evolved.mesh);
   result.iterations = evolved.sweeps;
   result.trace = std::move(evolved.trace);
