@@ -28,7 +28,7 @@ vamir_test(region_file_test vamir::vamir)
 vamir_test(picture_test vamir::vamir PNG::PNG)
 vamir_test(seed_mesh_test vamir::vamir)
 vamir_test(active_interface_test vamir::vamir)
-vamir_test(wall_coarsening_test vamir::vamir)
+vamir_test(flat_patch_coarsening_test vamir::vamir)
 vamir_test(strategy_test vamir::vamir)
 
 # The explicit strategy on the paper's 3D cases at full size: minutes per case, so only on request.

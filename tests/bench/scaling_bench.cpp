@@ -21,7 +21,7 @@
 #include "vamir/cases/cases.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/mesh/wall_coarsening.h"
+#include "vamir/mesh/flat_patch_coarsening.h"
 #include "vamir/meshio/reconstruction_io.h"
 #include "vamir/metric/score.h"
 #include "vamir/topology/seed.h"

@@ -9,7 +9,7 @@
 #include "vamir/limits.h"
 #include "vamir/mesh/active_interface.h"
 #include "vamir/mesh/explicit_strategy.h"
-#include "vamir/mesh/wall_coarsening.h"
+#include "vamir/mesh/flat_patch_coarsening.h"
 #include "vamir/topology/seed_mesh.h"
 
 namespace vamir::inline api {

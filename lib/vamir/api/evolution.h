@@ -77,7 +77,7 @@ class Evolution {
   /// (fraction units). Reports take theirs from the metric (score.h) of mesh().
   double error() const;
   /// The current interface mesh, world units, materials named as the problem's; the explicit
-  /// strategy's with its flat wall patches coarsened (mesh/wall_coarsening.h), as reconstruct
+  /// strategy's with its flat wall patches coarsened (mesh/flat_patch_coarsening.h), as reconstruct
   /// returns it.
   Reconstruction mesh() const;
   /// The evolution's own per-cell volumes in the metric's layout.

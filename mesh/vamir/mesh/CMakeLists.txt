@@ -11,7 +11,7 @@ add_library(vamir_mesh STATIC
   intersection.cpp
   spatial_hash.cpp
   subdivision.cpp
-  wall_coarsening.cpp
+  flat_patch_coarsening.cpp
 )
 target_include_directories(vamir_mesh PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/mesh> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -123,7 +123,8 @@ struct ActiveInterfaceOptions {
   /// where that keeps the topology, junctions and faces valid. 0: never. Applied in 3D only:
   /// 2D meshes are small, and keeping them fine keeps thin features and sharp corners.
   /// coarsen_after = 0 coarsens the blocky seed itself, mostly its flat parts (collapses there
-  /// change no geometry), so that the first sweeps run on about a third of its vertices.
+  /// change no geometry), so that the first sweeps run on about a third of its vertices; its
+  /// walls are first merged as flat patches (flat_patch_coarsening.h), without locks.
   double coarsening = 0.25;
   int coarsen_after = 0;
   /// Sweeps at the start with the volume force off (beta = 0), multiplied by the square of the

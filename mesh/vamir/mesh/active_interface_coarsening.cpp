@@ -9,14 +9,6 @@
 // Coarsening of the active interface's mesh by edge collapses (ActiveInterfaceOptions::coarsening).
 
 namespace vamir::mesh::detail {
-namespace {
-
-// Coarsening makes edges of at most this many smallest cell widths (below subdivision_extent in
-// active_interface_state.cpp, so that a collapse is never undone by a split).
-constexpr double coarsening_edge_limit = 0.7;
-
-}  // namespace
-
 // Edge collapse (the opposite of subdivision): v merges into its neighbour u, which is the move
 // v -> u with its volume swept exactly, after which the two faces on edge (u, v) are empty and
 // removed. Only vertices inside a two-material sheet or a flat boundary patch are merged, over

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "vamir/geometry/clip.h"
+#include "vamir/mesh/flat_patch_coarsening.h"
 #include "vamir/mesh/subdivision.h"
 
 // The active interface's state: set-up, connectivity, the incremental volumes and the swept-volume
@@ -23,6 +24,15 @@ constexpr double snap_tolerance = 1e-9;
 // Domain-boundary vertices this many rings away from any interface are not updated (see
 // movable_vertices): the rings in between give a boundary junction room to move.
 constexpr int idle_rings = 2;
+// What a merge of the seed's wall patches may make: edges of at most this many smallest cell
+// widths and faces of at least this quality (the seed's right triangles: 0.87; a move may not
+// make a face worse once it is below min_quality, 0.05). Merging every flat patch of the seed,
+// not only its walls, was faster (spheres 64^3: 43 sweeps in 30 s against 52 in 41 s; E 0.0095%
+// against 0.0088%, largest cell error 0.14% against 0.25%) but coarser where solver output has
+// small features
+// (`dambreak3d-N48-t0.3`, no noise floor: E 0.111% -> 0.124%, largest cell error 6.3% -> 7.3%).
+constexpr double seed_merge_length = 0.5;
+constexpr double seed_merge_quality = 0.2;
 
 Vec3 smallest_widths(const Grid& g) {
   Vec3 h{1e300, 1e300, 1e300};
@@ -57,11 +67,25 @@ ActiveInterfaceState::ActiveInterfaceState(const Problem& p, Reconstruction seed
   snap_to_domain(
       mesh, domain,
       snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
+  if (grid.dimension == 3 && options.coarsening > 0 && options.coarsen_after == 0)
+    coarsen_seed_walls();
   subdivide_mesh();
   update_topology();
   initialize_volumes();
   for (CellIndex c = 0; c < grid.cell_count(); ++c)
     if (is_mixed(problem.fractions.cell(c))) mixed_cells.push_back(c);
+}
+
+// The seed's walls, a third of its vertices at subcell resolution (spheres 64^3: 1.23M of 2.99M
+// faces), merged under the coarsening's limits (flat_patch_coarsening.h) before the edge
+// collapses of coarsen_fully and the first connectivity are built.
+void ActiveInterfaceState::coarsen_seed_walls() {
+  FlatPatchLimits limits;
+  limits.max_extent = max_edge;
+  limits.max_length = seed_merge_length * smallest_width;
+  limits.max_area = max_face_size;
+  limits.min_quality = seed_merge_quality;
+  coarsen_flat_patches(mesh, domain, limits);
 }
 
 void ActiveInterfaceState::set_tau(double tau) {

@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "vamir/error.h"
-#include "vamir/mesh/wall_coarsening.h"
+#include "vamir/mesh/flat_patch_coarsening.h"
 #include "vamir/topology/seed_mesh.h"
 
 namespace vamir::mesh {

@@ -17,7 +17,7 @@ class ExplicitStrategy : public Strategy {
   explicit ExplicitStrategy(const EvolutionParameters& parameters);
   std::string name() const override { return "explicit"; }
   /// Builds the seed mesh (seed_mesh.h), evolves it and coarsens its flat wall patches
-  /// (wall_coarsening.h); stage_seconds holds "seed_mesh", "evolve" and "walls".
+  /// (flat_patch_coarsening.h); stage_seconds holds "seed_mesh", "evolve" and "walls".
   StrategyResult evolve(const Problem& problem, const Seed& seed,
                         const RunControl& control = {}) const override;
   ParameterList parameters() const override;

@@ -27,6 +27,9 @@
 namespace vamir::mesh::detail {
 
 inline constexpr std::uint32_t no_vertex = ~std::uint32_t(0);
+// Coarsening makes edges of at most this many smallest cell widths (below subdivision_extent in
+// active_interface_state.cpp, so that a collapse is never undone by a split).
+inline constexpr double coarsening_edge_limit = 0.7;
 
 using CellVolumes = std::vector<MaterialFraction>;  // sorted by material; .fraction = volume
 
@@ -121,6 +124,9 @@ struct ActiveInterfaceState {
 
   /// A subdivision pass (tau and the edge-extent invariant); returns the edges split.
   int subdivide_mesh();
+  /// Merges the seed mesh's flat wall patches (before the first subdivision; see
+  /// coarsen_seed_walls in active_interface_state.cpp).
+  void coarsen_seed_walls();
   /// Sets options.tau and max_face_size, its world-unit form; nothing else changes.
   void set_tau(double tau);
   /// Rebuilds the connectivity and the movable vertices if the mesh changed since.

@@ -1,7 +1,7 @@
-// Coarsening of the flat wall patches (mesh/wall_coarsening.h): the same regions and cell volumes
-// with fewer faces, on meshes whose answer is known (a box, two blocks) and on every case's seed
-// mesh.
-#include "vamir/mesh/wall_coarsening.h"
+// Coarsening of flat patches (mesh/flat_patch_coarsening.h): the same regions and cell volumes
+// with fewer faces, on meshes whose answer is known (a box, two blocks, a step) and on every
+// case's seed mesh, walls only and everywhere.
+#include "vamir/mesh/flat_patch_coarsening.h"
 
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ FaceCoordinates faces_off_the_walls(const Reconstruction& r, const Box& domain) 
   return out;
 }
 
-TEST(WallCoarsening, AFinelyTiledBoxBecomesTwelveTriangles) {
+TEST(FlatPatchCoarsening, AFinelyTiledBoxBecomesTwelveTriangles) {
   const auto lattice = steps(20);
   Reconstruction box = testing::block_reconstruction({lattice, lattice, lattice},
                                                      [](int, int, int) { return 0; });
@@ -76,7 +76,7 @@ TEST(WallCoarsening, AFinelyTiledBoxBecomesTwelveTriangles) {
   EXPECT_FALSE(first_open_edge(box).has_value());
 }
 
-TEST(WallCoarsening, KeepsTheInterfaceAndWhereItMeetsTheWalls) {
+TEST(FlatPatchCoarsening, KeepsTheInterfaceAndWhereItMeetsTheWalls) {
   const auto lattice = steps(20);
   // Material 1 beyond x = 0.35: an interface plane crossing four walls.
   Reconstruction blocks = testing::block_reconstruction(
@@ -90,7 +90,7 @@ TEST(WallCoarsening, KeepsTheInterfaceAndWhereItMeetsTheWalls) {
   EXPECT_FALSE(first_open_edge(blocks).has_value());
 }
 
-TEST(WallCoarsening, EdgesSpanAtMostEightCells) {
+TEST(FlatPatchCoarsening, EdgesSpanAtMostEightCells) {
   const Grid grid = make_uniform_grid(3, {32, 4, 4}, {0, 0, 0}, {0.125, 1, 1}, "test");
   Reconstruction box = testing::block_reconstruction({steps(64), steps(8), steps(8)},
                                                      [](int, int, int) { return 0; });
@@ -108,11 +108,40 @@ TEST(WallCoarsening, EdgesSpanAtMostEightCells) {
   EXPECT_FALSE(first_open_edge(box).has_value());
 }
 
-class WallCoarseningCases : public ::testing::TestWithParam<std::string> {};
+// A step of material 1 (x >= 0.35, below z = 0.6): the interface is two perpendicular planes
+// meeting along a line, coarsened within each and along the line; every edge within the limit.
+TEST(FlatPatchCoarsening, AStepKeepsItsVolumesAndLimits) {
+  const auto lattice = steps(20);
+  Reconstruction step = testing::block_reconstruction(
+      {lattice, lattice, lattice}, [](int i, int, int k) { return i >= 7 && k < 12 ? 1 : 0; });
+  const Reconstruction before = step;
+  const Grid grid = make_uniform_grid(3, {4, 4, 4}, {0, 0, 0}, {0.25, 0.25, 0.25}, "test");
+  mesh::FlatPatchLimits limits;
+  limits.max_length = 0.2;
+  limits.min_quality = 0.2;
+  limits.walls_only = false;
+  EXPECT_GT(mesh::coarsen_flat_patches(step, grid.bounds(), limits), 0u);
+  EXPECT_LT(step.faces.size(), before.faces.size() / 2);
+  EXPECT_LT(largest_change(grid, before, step), 1e-14);
+  EXPECT_FALSE(first_open_edge(step).has_value());
+  for (const Face& f : step.faces) {
+    double squares = 0;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = step.points[f.vertex[(k + 1) % 3]] - step.points[f.vertex[k]];
+      EXPECT_LE(norm(e), 0.2 + 1e-15);
+      squares += dot(e, e);
+    }
+    const Vec3& a = step.points[f.vertex[0]];
+    const double area = 0.5 * norm(cross(step.points[f.vertex[1]] - a, step.points[f.vertex[2]] - a));
+    EXPECT_GE(4 * std::sqrt(3.0) * area / squares, 0.2);
+  }
+}
+
+class FlatPatchCoarseningCases : public ::testing::TestWithParam<std::string> {};
 
 // The seed mesh tiles every wall by subcell squares: coarsened, every cell keeps its volumes and
 // the mesh stays closed and a partition.
-TEST_P(WallCoarseningCases, SeedMeshKeepsItsVolumes) {
+TEST_P(FlatPatchCoarseningCases, SeedMeshKeepsItsVolumes) {
   const Problem problem = generate_case(GetParam(), {.resolution = 10});
   const Reconstruction before = seed_mesh(seed(problem));
   Reconstruction after = before;
@@ -124,7 +153,24 @@ TEST_P(WallCoarseningCases, SeedMeshKeepsItsVolumes) {
   EXPECT_LT(s.partition_defect, 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Every3DCase, WallCoarseningCases,
+// Everywhere, under the active interface's seed limits: the same volumes, closed.
+TEST_P(FlatPatchCoarseningCases, SeedMeshCoarsenedEverywhereKeepsItsVolumes) {
+  const Problem problem = generate_case(GetParam(), {.resolution = 10});
+  const Reconstruction before = seed_mesh(seed(problem));
+  Reconstruction after = before;
+  mesh::FlatPatchLimits limits;
+  limits.max_length = 0.7 * (problem.grid.nodes[0][1] - problem.grid.nodes[0][0]);
+  limits.min_quality = 0.2;
+  limits.walls_only = false;
+  mesh::coarsen_flat_patches(after, problem.grid.bounds(), limits);
+  EXPECT_LT(after.faces.size(), before.faces.size() / 2);
+  EXPECT_LT(largest_change(problem.grid, before, after), 1e-12);
+  const Score s = score(problem, after);
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(s.partition_defect, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Every3DCase, FlatPatchCoarseningCases,
                          ::testing::Values("sphere-box", "spheres", "heightfield", "swirler",
                                            "bubble", "voronoi"),
                          [](const auto& info) { return case_test_name(info.param); });
