@@ -24,13 +24,13 @@ constexpr double snap_tolerance = 1e-9;
 // Domain-boundary vertices this many rings away from any interface are not updated (see
 // movable_vertices): the rings in between give a boundary junction room to move.
 constexpr int idle_rings = 2;
-// What a merge of the seed's wall patches may make: edges of at most this many smallest cell
-// widths and faces of at least this quality (the seed's right triangles: 0.87; a move may not
-// make a face worse once it is below min_quality, 0.05). Merging every flat patch of the seed,
-// not only its walls, was faster (spheres 64^3: 43 sweeps in 30 s against 52 in 41 s; E 0.0095%
-// against 0.0088%, largest cell error 0.14% against 0.25%) but coarser where solver output has
-// small features
-// (`dambreak3d-N48-t0.3`, no noise floor: E 0.111% -> 0.124%, largest cell error 6.3% -> 7.3%).
+// What a merge of the seed's wall patches may make (ActiveInterfaceOptions::merge_seed_walls):
+// edges of at most this many smallest cell widths and faces of at least this quality (the seed's
+// right triangles: 0.87; a move may not make a face worse once it is below min_quality, 0.05).
+// Merging every flat patch of the seed, not only its walls, was faster (spheres 64^3: 43 sweeps
+// in 30 s against 52 in 41 s; E 0.0095% against 0.0088%, largest cell error 0.14% against 0.25%)
+// but coarser where solver output has small features (`dambreak3d-N48-t0.3`, no noise floor:
+// E 0.111% -> 0.124%, largest cell error 6.3% -> 7.3%).
 constexpr double seed_merge_length = 0.5;
 constexpr double seed_merge_quality = 0.2;
 
@@ -67,7 +67,8 @@ ActiveInterfaceState::ActiveInterfaceState(const Problem& p, Reconstruction seed
   snap_to_domain(
       mesh, domain,
       snap_tolerance * std::min({h_min.x, h_min.y, grid.dimension == 3 ? h_min.z : h_min.x}));
-  if (grid.dimension == 3 && options.coarsening > 0 && options.coarsen_after == 0)
+  if (grid.dimension == 3 && options.merge_seed_walls && options.coarsening > 0 &&
+      options.coarsen_after == 0)
     coarsen_seed_walls();
   subdivide_mesh();
   update_topology();

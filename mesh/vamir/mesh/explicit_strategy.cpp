@@ -80,7 +80,8 @@ ParameterList ExplicitStrategy::parameters() const {
           {"keep_material_above_2d", o.keep_material_above_2d},
           {"regrow_share_2d", o.regrow_share_2d},
           {"regrow_share_3d", o.regrow_share_3d},
-          {"regrow_reach_3d", o.regrow_reach_3d}};
+          {"regrow_reach_3d", o.regrow_reach_3d},
+          {"merge_seed_walls", o.merge_seed_walls ? 1.0 : 0.0}};
 }
 
 void register_explicit_strategy(StrategyRegistry& registry) {

@@ -3,8 +3,9 @@
 // subcell squares, the walls of the domain), the vertices inside a patch are merged into
 // neighbours while the patch keeps its polygon, so regions and cell volumes stay as they were.
 //  - The seed mesh tiles the walls at subcell resolution (spheres 64^3: 1.23M of its 2.99M faces),
-//    where the active interface's edge collapses, one locked neighbourhood at a time, then spent
-//    a fifth of the run; its walls go first, under the interface's own edge and area limits.
+//    where the active interface's edge collapses, one locked neighbourhood at a time, spend a
+//    fifth of the run; its walls can go first, under the interface's own edge and area limits
+//    (ActiveInterfaceOptions::merge_seed_walls).
 //  - The active interface holds its edges below a cell width (its parallel invariant), so a wall
 //    inside one material stays tiled by triangles a fraction of a cell wide: on heightfield's
 //    flat cells they were nearly three quarters of the output. Once the evolution is over nothing
