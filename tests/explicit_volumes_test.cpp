@@ -39,6 +39,25 @@ TEST_P(ExplicitVolumes, BookkeepingEqualsTheMetric) {
   EXPECT_LT(s.partition_defect, 1e-9);
 }
 
+// The seed's walls merged first (ActiveInterfaceOptions::merge_seed_walls): fewer vertices, the
+// same bookkeeping.
+TEST(ExplicitVolumesMergedWalls, BookkeepingEqualsTheMetric) {
+  const Problem problem = generate_case("sphere-box", {.resolution = 10});
+  mesh::ActiveInterfaceOptions merged;
+  merged.merge_seed_walls = true;
+  mesh::ActiveInterface plain(problem, seed_mesh(seed(problem)));
+  mesh::ActiveInterface interface(problem, seed_mesh(seed(problem)), merged);
+  EXPECT_LT(interface.mesh().points.size(), plain.mesh().points.size() * 3 / 4);
+  EXPECT_LT(largest_volume_difference(problem, interface), 1e-9) << "seed mesh";
+  for (int i = 0; i < 3; ++i) interface.sweep(0.5, 0.75);
+  interface.coarsen();
+  interface.subdivide();
+  EXPECT_LT(largest_volume_difference(problem, interface), 1e-9);
+  const Score s = score(problem, interface.mesh());
+  EXPECT_EQ(s.open_edges, 0);
+  EXPECT_LT(s.partition_defect, 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryCase, ExplicitVolumes,
                          ::testing::Values(VolumeCase{"sphere-box", 10}, VolumeCase{"spheres", 10},
                                            VolumeCase{"letter-a", 20}, VolumeCase{"junction", 20},

@@ -128,8 +128,8 @@ struct ActiveInterfaceOptions {
   int coarsen_after = 0;
   /// With coarsen_after = 0: merge the seed's walls as flat patches (flat_patch_coarsening.h,
   /// edges up to half a cell) before those edge collapses. spheres 64^3: the collapses 8.6 s ->
-  /// 7.5 s, the evolution's peak memory 655 -> 536 MiB (128^3: 2687 -> 2126 MiB), E and the
-  /// largest cell error as before (0.0087%, 0.27%). Off by default: the changed start moved
+  /// 7.5 s, the evolution's peak memory 655 -> 536 MiB (128^3: 2687 -> 2126 MiB), E as before
+  /// (0.0087%), the largest cell error 0.25% -> 0.27%. Off by default: the changed start moved
   /// voronoi 32^3 from E 0.0244% and a largest cell error of 4.2% to 0.0269% and 5.6% (random
   /// seeds 2 and 3: 0.0296% and 3.5%, 0.0264% and 6.2%), sphere-box 64^3 from 2.0% to 2.3%.
   bool merge_seed_walls = false;
