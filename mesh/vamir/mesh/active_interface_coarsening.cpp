@@ -22,22 +22,8 @@ bool ActiveInterfaceState::collapsible(std::uint32_t v) const {
 }
 
 bool ActiveInterfaceState::link_condition(std::uint32_t v, std::uint32_t u) const {
-  std::vector<std::uint32_t> opposite_vertices;
-  int shared = 0;
-  for (const std::uint32_t f : topology.vertex_faces[v]) {
-    const Face& face = mesh.faces[f];
-    if (!has_vertex(face, u, grid.dimension)) continue;
-    ++shared;
-    if (grid.dimension == 3)
-      for (int k = 0; k < 3; ++k)
-        if (face.vertex[k] != u && face.vertex[k] != v) opposite_vertices.push_back(face.vertex[k]);
-  }
-  if (shared != (grid.dimension == 3 ? 2 : 1)) return false;
-  std::sort(opposite_vertices.begin(), opposite_vertices.end());
-  const auto nv = topology.neighbours[v], nu = topology.neighbours[u];
-  std::vector<std::uint32_t> common;
-  std::set_intersection(nv.begin(), nv.end(), nu.begin(), nu.end(), std::back_inserter(common));
-  return common == opposite_vertices;
+  return collapse_keeps_link(mesh, topology.vertex_faces[v], topology.neighbours[v],
+                             topology.neighbours[u], v, u);
 }
 
 bool ActiveInterfaceState::collapse_allowed(std::uint32_t v, std::uint32_t u,
@@ -98,20 +84,7 @@ bool ActiveInterfaceState::collapse(std::uint32_t v, std::uint32_t u, Scratch& s
 
 // Drops removed faces and unused points, keeping the order of the rest.
 void ActiveInterfaceState::compact() {
-  std::vector<Face> faces;
-  faces.reserve(mesh.faces.size());
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    if (!dead_faces[f]) faces.push_back(mesh.faces[f]);
-  std::vector<std::uint32_t> index(mesh.points.size(), no_vertex);
-  for (const Face& f : faces)
-    for (const std::uint32_t k : f.vertex) index[k] = 0;
-  std::vector<Vec3> points;
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (index[v] == 0) index[v] = std::uint32_t(points.size()), points.push_back(mesh.points[v]);
-  for (Face& f : faces)
-    for (auto& k : f.vertex) k = index[k];
-  mesh.points = std::move(points);
-  mesh.faces = std::move(faces);
+  drop_faces(mesh, dead_faces);
   dead_faces.clear();
 }
 

@@ -115,6 +115,22 @@ bool ActiveInterfaceState::carried_in(CellIndex cell, MaterialId material) const
   return std::binary_search(carried.begin(), carried.end(), std::pair{cell, material});
 }
 
+// A vertex's faces name its two or three materials many times over: listed once here, the sort
+// in record_carried has a sixth of the pairs to order.
+void ActiveInterfaceState::append_carried(std::uint32_t v,
+                                          std::vector<std::pair<CellIndex, MaterialId>>& out) const {
+  const CellIndex cell = grid.index(cell_holding(mesh.points[v]));
+  const std::size_t first = out.size();
+  for (const std::uint32_t f : topology.vertex_faces[v]) {
+    const Face& face = mesh.faces[f];
+    if (face.front == face.back) continue;
+    for (const MaterialId m : {face.front, face.back})
+      if (m >= 0 && std::none_of(out.begin() + std::ptrdiff_t(first), out.end(),
+                                 [m](const auto& pair) { return pair.second == m; }))
+        out.emplace_back(cell, m);
+  }
+}
+
 void ActiveInterfaceState::record_carried() {
   carried.clear();
   if (grid.dimension != 3 || options.regrow_share_3d <= 0) return;
@@ -122,23 +138,8 @@ void ActiveInterfaceState::record_carried() {
   tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, std::uint32_t(mesh.points.size())),
                     [&](const auto& range) {
                       auto& local = found.local();
-                      for (std::uint32_t v = range.begin(); v != range.end(); ++v) {
-                        const CellIndex cell = grid.index(cell_holding(mesh.points[v]));
-                        // A vertex's faces name its two or three materials many times over:
-                        // listed once here, the sort below has a sixth of the pairs to order.
-                        const std::size_t first = local.size();
-                        for (const std::uint32_t f : topology.vertex_faces[v]) {
-                          const Face& face = mesh.faces[f];
-                          if (face.front == face.back) continue;
-                          for (const MaterialId m : {face.front, face.back}) {
-                            if (m < 0) continue;
-                            bool listed = false;
-                            for (std::size_t i = first; i < local.size() && !listed; ++i)
-                              listed = local[i].second == m;
-                            if (!listed) local.emplace_back(cell, m);
-                          }
-                        }
-                      }
+                      for (std::uint32_t v = range.begin(); v != range.end(); ++v)
+                        append_carried(v, local);
                     });
   for (const auto& local : found) carried.insert(carried.end(), local.begin(), local.end());
   // Sorted, the pairs no longer depend on how the vertices were shared among the threads.

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iterator>
 #include <vector>
+
+#include "vamir/mesh/interface_mesh.h"
 
 namespace vamir::mesh {
 namespace {
 
-constexpr std::uint32_t dead = ~std::uint32_t(0);
+constexpr std::uint32_t none = ~std::uint32_t(0);
 constexpr int max_passes = 64;
 // No edge of a coarsened wall spans more than this many of the smallest cell widths along an axis:
 // clipping a face into the cells of the metric rounds in proportion to the face's size, and a wall
@@ -34,6 +35,7 @@ class FlatPatchCoarsening {
     for (const Face& f : mesh.faces)
       if (qualifies(f))
         for (const std::uint32_t v : f.vertex) listed[v] = 1;
+    removed_.assign(mesh.faces.size(), 0);
     faces_of_.resize(mesh.points.size());
     for (std::uint32_t f = 0; f < mesh.faces.size(); ++f)
       for (const std::uint32_t v : mesh.faces[f].vertex)
@@ -44,12 +46,14 @@ class FlatPatchCoarsening {
     std::size_t merged = 0;
     for (int pass = 0; pass < max_passes; ++pass) {
       std::size_t this_pass = 0;
-      for (std::uint32_t v = 0; v < mesh_.points.size(); ++v)
-        if (inside_a_patch(v) && merge_into_best_neighbour(v)) ++this_pass;
+      for (std::uint32_t v = 0; v < mesh_.points.size(); ++v) {
+        const std::vector<Plane>& planes = patch_planes(v);
+        if (!planes.empty() && merge_into_best_neighbour(v, planes)) ++this_pass;
+      }
       merged += this_pass;
       if (this_pass == 0) break;
     }
-    if (merged > 0) compact();
+    if (merged > 0) drop_faces(mesh_, removed_);
     return merged;
   }
 
@@ -79,9 +83,9 @@ class FlatPatchCoarsening {
   }
 
   // v's planes (one, or two perpendicular ones) when v lies inside a patch; else empty.
-  std::vector<Plane>& patch_planes(std::uint32_t v) {
+  const std::vector<Plane>& patch_planes(std::uint32_t v) {
     planes_.clear();
-    pairs_.clear();
+    fronts_.clear();
     if (faces_of_[v].empty()) return planes_;
     const Face& first = mesh_.faces[faces_of_[v].front()];
     for (const std::uint32_t f : faces_of_[v]) {
@@ -91,8 +95,8 @@ class FlatPatchCoarsening {
       const auto known = std::find(planes_.begin(), planes_.end(), plane);
       if (known == planes_.end()) {
         planes_.push_back(plane);
-        pairs_.push_back(face);
-      } else if (pairs_[std::size_t(known - planes_.begin())].front != face.front) {
+        fronts_.push_back(face.front);
+      } else if (fronts_[std::size_t(known - planes_.begin())] != face.front) {
         return fail();  // the patch changes orientation in its plane: a fold
       }
     }
@@ -100,12 +104,10 @@ class FlatPatchCoarsening {
       return fail();
     return planes_;
   }
-  std::vector<Plane>& fail() {
+  const std::vector<Plane>& fail() {
     planes_.clear();
     return planes_;
   }
-
-  bool inside_a_patch(std::uint32_t v) { return !patch_planes(v).empty(); }
 
   // Twice the signed area of the face in its plane, with vertex `from` at `to`'s position.
   double plane_area(const Face& f, int axis, std::uint32_t from, std::uint32_t to) const {
@@ -145,24 +147,10 @@ class FlatPatchCoarsening {
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 
-  // The link condition of edge (v, u): exactly two faces on it, and the vertices adjacent to both
-  // are their third vertices.
   bool link_condition(std::uint32_t v, std::uint32_t u) {
-    third_.clear();
-    for (const std::uint32_t f : faces_of_[v]) {
-      const Face& face = mesh_.faces[f];
-      if (!has(face, u)) continue;
-      for (const std::uint32_t w : face.vertex)
-        if (w != u && w != v) third_.push_back(w);
-    }
-    if (third_.size() != 2) return false;
-    std::sort(third_.begin(), third_.end());
     neighbours(v, around_v_);
     neighbours(u, around_u_);
-    common_.clear();
-    std::set_intersection(around_v_.begin(), around_v_.end(), around_u_.begin(), around_u_.end(),
-                          std::back_inserter(common_));
-    return common_ == third_;
+    return collapse_keeps_link(mesh_, faces_of_[v], around_v_, around_u_, v, u);
   }
 
   // The least quality of v's faces left after merging v into u, or -1 when one would flip,
@@ -181,10 +169,9 @@ class FlatPatchCoarsening {
     return least;
   }
 
-  bool merge_into_best_neighbour(std::uint32_t v) {
-    const std::vector<Plane>& planes = planes_;  // of v, from inside_a_patch
+  bool merge_into_best_neighbour(std::uint32_t v, const std::vector<Plane>& planes) {
     neighbours(v, candidates_);
-    std::uint32_t best = dead;
+    std::uint32_t best = none;
     double best_quality = limits_.min_quality;
     for (const std::uint32_t u : candidates_) {
       // u on every plane v is on: along the planes' common line when there are two.
@@ -195,7 +182,7 @@ class FlatPatchCoarsening {
       const double quality = merge_quality(v, u);
       if (quality > best_quality && link_condition(v, u)) best = u, best_quality = quality;
     }
-    if (best == dead) return false;
+    if (best == none) return false;
     merge(v, best);
     return true;
   }
@@ -211,7 +198,7 @@ class FlatPatchCoarsening {
       if (has(face, u)) {
         for (const std::uint32_t w : face.vertex)
           if (w != v) forget(w, f);
-        face.vertex = {dead, dead, dead};
+        removed_[f] = 1;
         continue;
       }
       for (auto& k : face.vertex)
@@ -221,30 +208,14 @@ class FlatPatchCoarsening {
     faces_of_[v] = {};
   }
 
-  void compact() {
-    std::vector<Face> faces;
-    faces.reserve(mesh_.faces.size());
-    for (const Face& f : mesh_.faces)
-      if (f.vertex[0] != dead) faces.push_back(f);
-    std::vector<std::uint32_t> index(mesh_.points.size(), dead);
-    for (const Face& f : faces)
-      for (const std::uint32_t k : f.vertex) index[k] = 0;
-    std::vector<Vec3> points;
-    for (std::size_t v = 0; v < mesh_.points.size(); ++v)
-      if (index[v] == 0) index[v] = std::uint32_t(points.size()), points.push_back(mesh_.points[v]);
-    for (Face& f : faces)
-      for (auto& k : f.vertex) k = index[k];
-    mesh_.points = std::move(points);
-    mesh_.faces = std::move(faces);
-  }
-
   Reconstruction& mesh_;
   Box domain_;
   FlatPatchLimits limits_;
   std::vector<std::vector<std::uint32_t>> faces_of_;  // listed vertices only
   std::vector<Plane> planes_;
-  std::vector<Face> pairs_;  // per plane of planes_: its first face, for the orientation
-  std::vector<std::uint32_t> candidates_, third_, around_v_, around_u_, common_;
+  std::vector<MaterialId> fronts_;  // per plane of planes_: its faces' front, the orientation
+  std::vector<char> removed_;  // per face: merged away
+  std::vector<std::uint32_t> candidates_, around_v_, around_u_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -249,6 +250,47 @@ void snap_to_domain(Reconstruction& mesh, const Box& domain, double tolerance) {
       if (std::abs(p[a] - domain.lo[a]) <= tolerance) p[a] = domain.lo[a];
       if (std::abs(p[a] - domain.hi[a]) <= tolerance) p[a] = domain.hi[a];
     }
+}
+
+bool collapse_keeps_link(const Reconstruction& mesh, std::span<const std::uint32_t> faces_of_v,
+                         std::span<const std::uint32_t> around_v,
+                         std::span<const std::uint32_t> around_u, std::uint32_t v, std::uint32_t u) {
+  const int n = face_vertex_count(mesh.dimension);
+  std::vector<std::uint32_t> opposite;
+  int shared = 0;
+  for (const std::uint32_t f : faces_of_v) {
+    const Face& face = mesh.faces[f];
+    if (std::find(face.vertex.begin(), face.vertex.begin() + n, u) == face.vertex.begin() + n)
+      continue;
+    ++shared;
+    if (mesh.dimension == 3)
+      for (const std::uint32_t w : face.vertex)
+        if (w != u && w != v) opposite.push_back(w);
+  }
+  if (shared != (mesh.dimension == 3 ? 2 : 1)) return false;
+  std::sort(opposite.begin(), opposite.end());
+  std::vector<std::uint32_t> common;
+  std::set_intersection(around_v.begin(), around_v.end(), around_u.begin(), around_u.end(),
+                        std::back_inserter(common));
+  return common == opposite;
+}
+
+void drop_faces(Reconstruction& mesh, const std::vector<char>& removed) {
+  constexpr std::uint32_t unused = ~std::uint32_t(0);
+  std::vector<Face> faces;
+  faces.reserve(mesh.faces.size());
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
+    if (!removed[f]) faces.push_back(mesh.faces[f]);
+  std::vector<std::uint32_t> index(mesh.points.size(), unused);
+  for (const Face& f : faces)
+    for (const std::uint32_t k : f.vertex) index[k] = 0;
+  std::vector<Vec3> points;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    if (index[v] == 0) index[v] = std::uint32_t(points.size()), points.push_back(mesh.points[v]);
+  for (Face& f : faces)
+    for (auto& k : f.vertex) k = index[k];
+  mesh.points = std::move(points);
+  mesh.faces = std::move(faces);
 }
 
 }  // namespace vamir::mesh

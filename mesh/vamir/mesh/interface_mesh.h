@@ -69,4 +69,16 @@ InterfaceMesh interface_mesh(const Reconstruction& mesh, const Box& domain);
 /// boundary vertices are recognized and held exactly.
 void snap_to_domain(Reconstruction& mesh, const Box& domain, double tolerance);
 
+/// The link condition of collapsing vertex v into its neighbour u (the edge collapses of the
+/// active interface and of flat patches): exactly two faces on edge (v, u) (2D: one segment), and
+/// the vertices adjacent to both v and u are those faces' third vertices. `faces_of_v`: v's faces;
+/// `around_v`, `around_u`: their neighbours, ascending, without repeats.
+bool collapse_keeps_link(const Reconstruction& mesh, std::span<const std::uint32_t> faces_of_v,
+                         std::span<const std::uint32_t> around_v,
+                         std::span<const std::uint32_t> around_u, std::uint32_t v, std::uint32_t u);
+
+/// Drops the faces marked in `removed` (one flag per face) and the points no remaining face uses,
+/// keeping the order of the rest.
+void drop_faces(Reconstruction& mesh, const std::vector<char>& removed);
+
 }  // namespace vamir::mesh

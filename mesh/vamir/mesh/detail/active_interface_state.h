@@ -223,6 +223,8 @@ struct ActiveInterfaceState {
   Vec3 off_face(const Face& face, MaterialId material) const;
   /// Whether a vertex of a face carrying `material` lay in `cell` at the start of the sweep.
   bool carried_in(CellIndex cell, MaterialId material) const;
+  /// Appends to `out` the (cell holding v, material) pairs of v's faces' materials, each once.
+  void append_carried(std::uint32_t v, std::vector<std::pair<CellIndex, MaterialId>>& out) const;
   /// Records `carried` at the start of a sweep (3D with regrow_share_3d > 0; else empty).
   void record_carried();
   /// One update of control point v (section 5): a random material, F, p' = p + F. Returns
